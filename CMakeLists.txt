@@ -17,6 +17,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
+# Each target links the OpenCV modules it uses by name (opencv_core, opencv_imgproc, ...).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d video features2d)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
@@ -26,12 +27,26 @@ find_package(nlohmann_json 3 REQUIRED)
 
 enable_testing()
 include(GoogleTest)
-include(cmake/HeliosVerilate.cmake)
+include(cmake/HeliosRtl.cmake)
+
+# The one definition of where test data lives: the shipped vectors and Debian's opencv-doc
+# samples (installed by scripts/install-deps). Link helios_data to see them as
+# HELIOS_VECTORS_DIR and HELIOS_OPENCV_SAMPLE_DATA.
+set(HELIOS_VECTORS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/vectors")
+set(HELIOS_OPENCV_SAMPLE_DATA "/usr/share/doc/opencv-doc/examples/data" CACHE PATH
+    "Directory of OpenCV's sample data (left_intrinsics.yml, sample images)")
+add_library(helios_data INTERFACE)
+target_compile_definitions(helios_data INTERFACE
+    HELIOS_VECTORS_DIR="${HELIOS_VECTORS_DIR}"
+    HELIOS_OPENCV_SAMPLE_DATA="${HELIOS_OPENCV_SAMPLE_DATA}")
 
 add_compile_options(-Wall -Wextra)
 
+# Layers, in the order their dependencies run: formats is used by every other layer, rtl by tb,
+# golden by tb and host, sw by host; host holds what never runs on board (the CLI, experiments).
+add_subdirectory(formats)
 add_subdirectory(rtl)
-add_subdirectory(tb)
 add_subdirectory(golden)
+add_subdirectory(tb)
 add_subdirectory(sw)
-add_subdirectory(app)
+add_subdirectory(host)

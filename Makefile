@@ -1,12 +1,13 @@
 # SPDX-License-Identifier: Apache-2.0
-# What users type: make, make test, make run, make lint, make synth, make profile.
+# What users type: make, make test, make run, make lint, make synth, make profile, make format.
 # Every target installs missing Debian packages first (scripts/install-deps says which).
 
-BUILD ?= build
-JOBS  ?= 2
+BUILD  ?= build
+JOBS   ?= 2
+FAMILY ?= xc7
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test lint synth run profile clean
+.PHONY: all deps configure build test lint synth run profile format format-check clean
 
 all: build
 
@@ -24,11 +25,14 @@ build: deps configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-lint: deps
-	@scripts/lint
+# Verilator -Wall on every registered core variant, Yosys synth_xilinx with no latches, the RTL
+# file headers, and the C++ format: rebuilt only for what changed (CMake dependencies).
+lint: deps configure format-check
+	cmake --build $(BUILD) -j$(JOBS) --target lint
 
-synth: deps
-	@scripts/synth
+# Resource table per core for FAMILY (xc7, or xc4v for the thesis's Virtex-4).
+synth: deps configure
+	cmake --build $(BUILD) -j$(JOBS) --target synth_$(FAMILY)
 
 # The main job. Until the system top exists this runs the Harris stage on the shipped
 # aerial photograph and writes the feature list, strength image and overlay to out/.
@@ -37,6 +41,13 @@ run: build
 
 profile: build
 	$(BUILD)/helios profile --out out/profile
+
+# clang-format over every C++ file git knows (.clang-format); format-check changes nothing.
+format:
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+format-check:
+	@git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror && echo "format: clean"
 
 clean:
 	rm -rf $(BUILD) out

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The colour path of thesis 5.3: RGB565 pixels in, per-colour streak records out (HSV, threshold, streak finder).
+// The color path of thesis 5.3: RGB565 pixels in, per-color streak records out (HSV, threshold, streak finder).
 `default_nettype none
 
 // docs/color.md section 4. The streak finder never stalls its input, so the enables of the
@@ -7,7 +7,7 @@
 // camera pixel per clock, and a consumer that falls behind loses records, which
 // overflow_o / dropped_o and the end-of-frame word report.
 module color_path #(
-  parameter integer COLORS          = 2,   // colours segmented at once, 1..8 (thesis: red and cyan)
+  parameter integer COLORS          = 2,   // colors segmented at once, 1..8 (thesis: red and cyan)
   parameter integer WIDTH           = 640, // largest frame width, 2..1024
   parameter integer HEIGHT          = 480, // largest frame height, 1..512
   parameter integer FIFO_DEPTH_LOG2 = 4    // log2 of the streak event FIFO's entries, 2..10
@@ -27,7 +27,7 @@ module color_path #(
   output wire                  m_axis_tlast,
   output wire                  m_axis_tuser,
 
-  // Threshold settings (hsv_threshold), colour c in bits [8c+7:8c]; sampled per frame.
+  // Threshold settings (hsv_threshold), color c in bits [8c+7:8c]; sampled per frame.
   input  wire [COLORS-1:0]     color_en_i,
   input  wire [8*COLORS-1:0]   h_lo_i,
   input  wire [8*COLORS-1:0]   h_hi_i,

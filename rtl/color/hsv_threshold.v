@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
-// Per-colour HSV box test for COLORS colours at once: HSV pixels in, a COLORS-bit label per pixel out.
+// Per-color HSV box test for COLORS colors at once: HSV pixels in, a COLORS-bit label per pixel out.
 `default_nettype none
 
-// docs/color.md section 2. Bounds are inclusive like cv::inRange; a colour whose h_lo is above
+// docs/color.md section 2. Bounds are inclusive like cv::inRange; a color whose h_lo is above
 // its h_hi wraps through hue 0 (red is one setting, not two). The bounds are sampled with each
 // frame's first pixel (the tuser beat) and held for the frame, so a host writing them mid-frame
 // changes the next frame, never half of this one. One register stage on one enable,
 // ce = m_axis_tready || !m_axis_tvalid (also s_axis_tready).
 module hsv_threshold #(
-  parameter integer COLORS = 2 // colours tested at once, 1..8 (the thesis: red and cyan)
+  parameter integer COLORS = 2 // colors tested at once, 1..8 (the thesis: red and cyan)
 ) (
   input  wire                  clk,
   input  wire                  rst,
@@ -19,13 +19,13 @@ module hsv_threshold #(
   input  wire                  s_axis_tlast,
   input  wire                  s_axis_tuser,
 
-  output wire [COLORS-1:0]     m_axis_tdata, // bit c: the pixel is in colour c's box
+  output wire [COLORS-1:0]     m_axis_tdata, // bit c: the pixel is in color c's box
   output wire                  m_axis_tvalid,
   input  wire                  m_axis_tready,
   output wire                  m_axis_tlast,
   output wire                  m_axis_tuser,
 
-  // Settings, colour c in bits [8c+7:8c]; sampled with each frame's first pixel.
+  // Settings, color c in bits [8c+7:8c]; sampled with each frame's first pixel.
   input  wire [COLORS-1:0]     color_en_i,
   input  wire [8*COLORS-1:0]   h_lo_i,
   input  wire [8*COLORS-1:0]   h_hi_i,
@@ -37,7 +37,7 @@ module hsv_threshold #(
 
   generate
     if (COLORS < 1 || COLORS > 8) begin : gen_bad_colors
-      $error("hsv_threshold: COLORS must be in 1..8 (the streak record holds a 3-bit colour)");
+      $error("hsv_threshold: COLORS must be in 1..8 (the streak record holds a 3-bit color)");
     end
   endgenerate
 
@@ -50,7 +50,7 @@ module hsv_threshold #(
   wire [7:0] s = s_axis_tdata[15:8];
   wire [7:0] v = s_axis_tdata[23:16];
 
-  // Settings of the current frame. Reset to all colours off, so nothing is labelled before
+  // Settings of the current frame. Reset to all colors off, so nothing is labelled before
   // the first frame start has loaded real settings.
   reg [COLORS-1:0]   en_q;
   reg [8*COLORS-1:0] h_lo_q, h_hi_q, s_lo_q, s_hi_q, v_lo_q, v_hi_q;
@@ -83,7 +83,7 @@ module hsv_threshold #(
     end
   end
 
-  // One box test per colour: six 8-bit compares and the wrap select.
+  // One box test per color: six 8-bit compares and the wrap select.
   wire [COLORS-1:0] label;
 
   genvar c;

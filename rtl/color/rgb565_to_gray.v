@@ -5,7 +5,7 @@
 // docs/rgb565_to_gray.md: each channel is widened to 8 bits by replicating its top bits
 // (so 0 -> 0 and full scale -> 255), then Y = (9798 R + 19235 G + 3735 B + 2^14) >> 15,
 // OpenCV 4's 15-bit gray weights with rounding (not the 14-bit YUV set, which differs on
-// some colours). The weights sum to 2^15, so Y <= 255.
+// some colors). The weights sum to 2^15, so Y <= 255.
 // Two stages, one pixel per clock; a stalled sink holds both stages (ready is the
 // pipeline enable).
 module rgb565_to_gray (

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Streak finder (thesis 5.3.3): per-colour runs of labelled pixels in a row become {colour, y, x_start, x_end} records.
+// Streak finder (thesis 5.3.3): per-color runs of labelled pixels in a row become {color, y, x_start, x_end} records.
 `default_nettype none
 
 // docs/color.md section 3 is the specification. The pixel side never stalls (s_axis_tready
-// is 1: a camera cannot wait); a pixel's records (at most one per colour) and, on a frame's
+// is 1: a camera cannot wait); a pixel's records (at most one per color) and, on a frame's
 // last pixel, its end of frame go into an event FIFO as one entry, and a serializer sends
 // them one word per clock. An entry that finds no room is dropped whole and counted
 // (overflow_o, dropped_o, bit 31 of the frame's end word): nothing is lost silently. One
@@ -19,13 +19,13 @@ module streak_finder #(
   input  wire              clk,
   input  wire              rst,
 
-  input  wire [COLORS-1:0] s_axis_tdata,  // label bits, bit c = colour c
+  input  wire [COLORS-1:0] s_axis_tdata,  // label bits, bit c = color c
   input  wire              s_axis_tvalid,
   output wire              s_axis_tready, // always 1
   input  wire              s_axis_tlast,  // checked against width_i only
   input  wire              s_axis_tuser,  // first pixel of a frame
 
-  output wire [31:0]       m_axis_tdata,  // record {colour[2:0], y[8:0], x_start[9:0], x_end[9:0]},
+  output wire [31:0]       m_axis_tdata,  // record {color[2:0], y[8:0], x_start[9:0], x_end[9:0]},
                                           // or end of frame {dropped, 7'b0, count[23:0]}
   output wire              m_axis_tvalid,
   input  wire              m_axis_tready,
@@ -43,7 +43,7 @@ module streak_finder #(
 
   generate
     if (COLORS < 1 || COLORS > 8) begin : gen_bad_colors
-      $error("streak_finder: COLORS must be in 1..8 (3-bit colour in a record)");
+      $error("streak_finder: COLORS must be in 1..8 (3-bit color in a record)");
     end
     if (WIDTH < 2 || WIDTH > 1024) begin : gen_bad_width
       $error("streak_finder: WIDTH must be in 2..1024 (x is 10 bits in a record)");
@@ -78,7 +78,7 @@ module streak_finder #(
   reg [8:0]        y_q, y_d;
   reg [9:0]        x_last_q, x_last_d; // this frame's width - 1
   reg [8:0]        y_last_q, y_last_d; // this frame's height - 1
-  reg [COLORS-1:0] open_q, open_d;     // colour c has a run open in this row
+  reg [COLORS-1:0] open_q, open_d;     // color c has a run open in this row
   reg [XS_W-1:0]   xs_q, xs_d;         // x_start of each open run
   reg [23:0]       count_q, count_d;   // records of this frame so far
   reg              fdrop_q, fdrop_d;   // this frame lost a record
@@ -271,7 +271,7 @@ module streak_finder #(
   wire [XS_W-1:0]   hd_xs    = hd[XS_W-1:0];
 
   // ---------------------------------------------------------------------------------------
-  // Serializer: the head entry's records in colour order, then its end of frame, one word per
+  // Serializer: the head entry's records in color order, then its end of frame, one word per
   // clock into the output register.
   reg [COLORS-1:0] done_q, done_d;     // records of the head entry already sent
   reg              out_valid_q, out_valid_d;
@@ -281,20 +281,20 @@ module streak_finder #(
   reg              first_q, first_d;   // the next word starts a frame
 
   wire [COLORS-1:0] rem    = hd_mask & ~done_q;
-  wire [COLORS-1:0] pick   = rem & (~rem + ONE_C); // lowest colour left
+  wire [COLORS-1:0] pick   = rem & (~rem + ONE_C); // lowest color left
   wire              load   = !out_valid_q || m_axis_tready;
 
-  reg [2:0] pick_colour;
+  reg [2:0] pick_color;
   reg [9:0] pick_xs;
   reg       pick_at_x;
 
   always @(*) begin
-    pick_colour = 3'd0;
+    pick_color = 3'd0;
     pick_xs     = 10'd0;
     pick_at_x   = 1'b0;
     for (k = 0; k < COLORS; k = k + 1) begin
       if (pick[k]) begin
-        pick_colour = k[2:0];
+        pick_color = k[2:0];
         pick_xs     = hd_xs[10*k +: 10];
         pick_at_x   = hd_at_x[k];
       end
@@ -315,7 +315,7 @@ module streak_finder #(
       out_valid_d = 1'b1;
       out_user_d  = first_q;
       if (rem != {COLORS{1'b0}}) begin
-        out_data_d = {pick_colour, hd_y, pick_xs, pick_xe};
+        out_data_d = {pick_color, hd_y, pick_xs, pick_xe};
         out_last_d = 1'b0;
         first_d    = 1'b0;
         done_d     = done_q | pick;

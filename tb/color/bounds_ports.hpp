@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Writes per-colour HSV bounds into the packed setting ports of hsv_threshold and color_path.
+// Writes per-color HSV bounds into the packed setting ports of hsv_threshold and color_path.
 #pragma once
 
 #include <cstdint>
@@ -11,14 +11,14 @@
 
 namespace helios::tb::color {
 
-// Colour c goes to bits [8c+7:8c] of each bound port and bit c of color_en_i; colours the
+// Color c goes to bits [8c+7:8c] of each bound port and bit c of color_en_i; colors the
 // span does not cover are disabled.
 template <class Dut>
-void apply_bounds(Dut& d, std::span<const golden::HsvBounds> colours) {
-    if (colours.size() > 8) throw std::invalid_argument("apply_bounds: at most 8 colours");
+void apply_bounds(Dut& d, std::span<const golden::HsvBounds> colors) {
+    if (colors.size() > 8) throw std::invalid_argument("apply_bounds: at most 8 colors");
     uint64_t en = 0, hl = 0, hh = 0, sl = 0, sh = 0, vl = 0, vh = 0;
-    for (size_t c = 0; c < colours.size(); ++c) {
-        const golden::HsvBounds& b = colours[c];
+    for (size_t c = 0; c < colors.size(); ++c) {
+        const golden::HsvBounds& b = colors[c];
         const unsigned at = static_cast<unsigned>(8 * c);
         en |= uint64_t{b.enabled} << c;
         hl |= uint64_t{b.h_lo} << at;
@@ -28,7 +28,8 @@ void apply_bounds(Dut& d, std::span<const golden::HsvBounds> colours) {
         vl |= uint64_t{b.v_lo} << at;
         vh |= uint64_t{b.v_hi} << at;
     }
-    // The ports are as wide as the model's COLORS; bits beyond it must stay 0 (Verilator does not mask).
+    // The ports are as wide as the model's COLORS; bits beyond it must stay 0 (Verilator does not
+    // mask).
     d.color_en_i = static_cast<std::remove_reference_t<decltype(d.color_en_i)>>(en);
     d.h_lo_i = static_cast<std::remove_reference_t<decltype(d.h_lo_i)>>(hl);
     d.h_hi_i = static_cast<std::remove_reference_t<decltype(d.h_hi_i)>>(hh);

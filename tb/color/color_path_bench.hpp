@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated color_path (2 colours, 640x480): RGB565 frames in, records checked against the golden chain.
+// Test bench around a verilated color_path (2 colors, 640x480): RGB565 frames in, records checked
+// against the golden chain.
 #pragma once
 
 #include <cstdint>
@@ -22,14 +23,17 @@ namespace helios::tb::color {
 
 class ColorPathBench {
 public:
-    static constexpr int kColours = 2;
+    static constexpr int kColors = 2;
     // Pixel handshake to the handshake of a record that pixel ends: 5 HSV stages, 1 threshold
     // stage, then the streak finder's 2.
     static constexpr int64_t kLatency = 8;
 
     ColorPathBench(StallConfig stall, uint64_t seed)
-        : sim_(seed), src_(HELIOS_AXIS_SLAVE(sim_.dut(), s_axis), stall),
-          sink_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis), stall, true), sb_("color_path"), model_(kColours, 640, 480) {
+        : sim_(seed),
+          src_(HELIOS_AXIS_SLAVE(sim_.dut(), s_axis), stall),
+          sink_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis), stall, true),
+          sb_("color_path"),
+          model_(kColors, 640, 480) {
         sink_.on_beat = [this](const Beat& b, uint64_t c) {
             if (check_) sb_.check(b, c);
         };
@@ -45,7 +49,8 @@ public:
     // Sets the ports (sampled with the frame's first pixel), queues the frame and its golden
     // words (HSV, labels, streaks: the three golden models in a chain), and runs until the
     // source has sent it.
-    bool frame(const Rgb565Frame& f, const std::vector<golden::HsvBounds>& bounds, uint64_t max_cycles) {
+    bool frame(const Rgb565Frame& f, const std::vector<golden::HsvBounds>& bounds,
+               uint64_t max_cycles) {
         auto& d = sim_.dut();
         apply_bounds(d, std::span<const golden::HsvBounds>(bounds));
         d.width_i = static_cast<SData>(f.width);
@@ -56,7 +61,8 @@ public:
         const size_t before = model_.out().size();
         for (int y = 0; y < f.height; ++y)
             for (int x = 0; x < f.width; ++x)
-                model_.beat(labels[static_cast<size_t>(y * f.width + x)], x == f.width - 1, x == 0 && y == 0, f.width, f.height);
+                model_.beat(labels[static_cast<size_t>(y * f.width + x)], x == f.width - 1,
+                            x == 0 && y == 0, f.width, f.height);
         for (size_t i = before; i < model_.out().size(); ++i) {
             const golden::StreakOut& o = model_.out()[i];
             sb_.expect({o.data, o.last, o.user});

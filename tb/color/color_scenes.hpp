@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test inputs of the colour path: every RGB565 colour, the photographs, generated two-dot targets and label masks.
+// Test inputs of the color path: every RGB565 color, the photographs, generated two-dot targets
+// and label masks.
 #pragma once
 
 #include <cmath>
@@ -25,7 +26,7 @@ struct Rgb565Frame {
 };
 
 // All 65,536 words in one 256x256 frame, word = y * 256 + x.
-inline Rgb565Frame every_colour() {
+inline Rgb565Frame every_color() {
     Rgb565Frame f{std::vector<uint16_t>(65536), 256, 256};
     for (uint32_t i = 0; i < 65536; ++i) f.pixels[i] = static_cast<uint16_t>(i);
     return f;
@@ -55,23 +56,34 @@ struct TwoDotTarget {
 // sensor noise, at sub-pixel centres drawn from `seed`.
 inline TwoDotTarget two_dot_target(int width, int height, uint64_t seed) {
     std::mt19937_64 rng(seed);
-    auto uni = [&rng](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    auto uni = [&rng](double lo, double hi) {
+        return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    };
     TwoDotTarget t;
     t.radius = uni(8.0, 20.0);
-    t.red_centre = {uni(t.radius + 2, width / 2.0 - t.radius), uni(t.radius + 2, height - t.radius - 3)};
-    t.cyan_centre = {uni(width / 2.0 + t.radius, width - t.radius - 3), uni(t.radius + 2, height - t.radius - 3)};
+    t.red_centre = {uni(t.radius + 2, width / 2.0 - t.radius),
+                    uni(t.radius + 2, height - t.radius - 3)};
+    t.cyan_centre = {uni(width / 2.0 + t.radius, width - t.radius - 3),
+                     uni(t.radius + 2, height - t.radius - 3)};
     cv::Mat rgb(height, width, CV_8UC3);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             // Floor: low-saturation brown with a slow gradient and noise.
             const int base = 110 + static_cast<int>(30 * std::sin(x * 0.05) * std::cos(y * 0.03));
             const int n = static_cast<int>(rng() % 21) - 10;
-            cv::Vec3b p(cv::saturate_cast<uint8_t>(base + 12 + n), cv::saturate_cast<uint8_t>(base + n),
+            cv::Vec3b p(cv::saturate_cast<uint8_t>(base + 12 + n),
+                        cv::saturate_cast<uint8_t>(base + n),
                         cv::saturate_cast<uint8_t>(base - 10 + n));
             const double dr = std::hypot(x - t.red_centre.x, y - t.red_centre.y);
             const double dc = std::hypot(x - t.cyan_centre.x, y - t.cyan_centre.y);
-            if (dr <= t.radius) p = cv::Vec3b(cv::saturate_cast<uint8_t>(220 + n), cv::saturate_cast<uint8_t>(30 + n), cv::saturate_cast<uint8_t>(40 + n));
-            if (dc <= t.radius) p = cv::Vec3b(cv::saturate_cast<uint8_t>(20 + n), cv::saturate_cast<uint8_t>(200 + n), cv::saturate_cast<uint8_t>(210 + n));
+            if (dr <= t.radius)
+                p = cv::Vec3b(cv::saturate_cast<uint8_t>(220 + n),
+                              cv::saturate_cast<uint8_t>(30 + n),
+                              cv::saturate_cast<uint8_t>(40 + n));
+            if (dc <= t.radius)
+                p = cv::Vec3b(cv::saturate_cast<uint8_t>(20 + n),
+                              cv::saturate_cast<uint8_t>(200 + n),
+                              cv::saturate_cast<uint8_t>(210 + n));
             rgb.at<cv::Vec3b>(y, x) = p;
         }
     t.frame = Rgb565Frame{golden::rgb888_to_rgb565(rgb), width, height};
@@ -79,9 +91,10 @@ inline TwoDotTarget two_dot_target(int width, int height, uint64_t seed) {
 }
 
 // One-pixel vertical stripes alternating red, cyan: with thesis_bounds() every pixel ends a
-// run, the densest record stream two colours can make.
+// run, the densest record stream two colors can make.
 inline Rgb565Frame red_cyan_stripes(int width, int height) {
-    Rgb565Frame f{std::vector<uint16_t>(static_cast<size_t>(width) * static_cast<size_t>(height)), width, height};
+    Rgb565Frame f{std::vector<uint16_t>(static_cast<size_t>(width) * static_cast<size_t>(height)),
+                  width, height};
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             f.pixels[static_cast<size_t>(y * width + x)] = ((x + y) & 1) ? 0x07FF : 0xF800;
@@ -94,35 +107,41 @@ struct LabelFrame {
     int height = 0;
 };
 
-// Discs of random colours (overlapping colours allowed) plus runs touching both row ends and
+// Discs of random colors (overlapping colors allowed) plus runs touching both row ends and
 // one-pixel runs: sparse enough that no stall pattern overflows a 16-entry FIFO.
-inline LabelFrame blob_labels(int width, int height, int colours, uint64_t seed) {
+inline LabelFrame blob_labels(int width, int height, int colors, uint64_t seed) {
     std::mt19937_64 rng(seed);
-    LabelFrame f{std::vector<uint8_t>(static_cast<size_t>(width) * static_cast<size_t>(height), 0), width, height};
-    auto at = [&f](int x, int y) -> uint8_t& { return f.labels[static_cast<size_t>(y * f.width + x)]; };
+    LabelFrame f{std::vector<uint8_t>(static_cast<size_t>(width) * static_cast<size_t>(height), 0),
+                 width, height};
+    auto at = [&f](int x, int y) -> uint8_t& {
+        return f.labels[static_cast<size_t>(y * f.width + x)];
+    };
     for (int b = 0; b < 12; ++b) {
-        const int c = static_cast<int>(rng() % static_cast<uint64_t>(colours));
+        const int c = static_cast<int>(rng() % static_cast<uint64_t>(colors));
         const int r = 1 + static_cast<int>(rng() % 9);
         const int cx = static_cast<int>(rng() % static_cast<uint64_t>(width));
         const int cy = static_cast<int>(rng() % static_cast<uint64_t>(height));
         for (int y = std::max(0, cy - r); y <= std::min(height - 1, cy + r); ++y)
             for (int x = std::max(0, cx - r); x <= std::min(width - 1, cx + r); ++x)
-                if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) at(x, y) |= static_cast<uint8_t>(1u << c);
+                if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r)
+                    at(x, y) |= static_cast<uint8_t>(1u << c);
     }
     for (int y = 0; y < height; y += 5) {
-        at(0, y) |= 1;                                             // run starting at x = 0
-        at(width - 1, y) |= static_cast<uint8_t>(1u << (colours - 1));  // run ending at the row end
+        at(0, y) |= 1;                                                 // run starting at x = 0
+        at(width - 1, y) |= static_cast<uint8_t>(1u << (colors - 1));  // run ending at the row end
     }
     return f;
 }
 
-// Every pixel of every colour alternates: (C/2) records per pixel on average, more than the
+// Every pixel of every color alternates: (C/2) records per pixel on average, more than the
 // one word per clock the output can carry once C > 2.
-inline LabelFrame checker_labels(int width, int height, int colours) {
-    LabelFrame f{std::vector<uint8_t>(static_cast<size_t>(width) * static_cast<size_t>(height), 0), width, height};
-    const uint8_t all = static_cast<uint8_t>((1u << colours) - 1);
+inline LabelFrame checker_labels(int width, int height, int colors) {
+    LabelFrame f{std::vector<uint8_t>(static_cast<size_t>(width) * static_cast<size_t>(height), 0),
+                 width, height};
+    const uint8_t all = static_cast<uint8_t>((1u << colors) - 1);
     for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) f.labels[static_cast<size_t>(y * width + x)] = ((x + y) & 1) ? all : 0;
+        for (int x = 0; x < width; ++x)
+            f.labels[static_cast<size_t>(y * width + x)] = ((x + y) & 1) ? all : 0;
     return f;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated rgb565_to_gray: drives RGB565 frames, checks the gray stream against the golden model.
+// Test bench around a verilated rgb565_to_gray: drives RGB565 frames, checks the gray stream
+// against the golden model.
 #pragma once
 
 #include <cstdint>
@@ -43,7 +44,8 @@ public:
     }
 
     bool run(uint64_t max_cycles) {
-        return sim_.run_until([this] { return !sb_.ok() || (src_.idle() && sb_.done()); }, max_cycles);
+        return sim_.run_until([this] { return !sb_.ok() || (src_.idle() && sb_.done()); },
+                              max_cycles);
     }
 
     Sim<Vrgb565_to_gray>& sim() { return sim_; }

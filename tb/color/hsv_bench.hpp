@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated rgb565_to_hsv: drives RGB565 frames, checks every HSV word against the golden model.
+// Test bench around a verilated rgb565_to_hsv: drives RGB565 frames, checks every HSV word against
+// the golden model.
 #pragma once
 
 #include <cstdint>
@@ -36,12 +37,14 @@ public:
         src_.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), w, h);
         std::vector<uint64_t> words;
         words.reserve(rgb565.size());
-        for (uint16_t p : rgb565) words.push_back(golden::hsv_word(golden::rgb565_to_hsv(p)));
+        for (uint16_t p : rgb565)
+            words.push_back(helios::formats::color::pack_hsv(golden::rgb565_to_hsv(p)));
         sb_.expect_frame(words, w, h);
     }
 
     bool run(uint64_t max_cycles) {
-        return sim_.run_until([this] { return !sb_.ok() || (src_.idle() && sb_.done()); }, max_cycles);
+        return sim_.run_until([this] { return !sb_.ok() || (src_.idle() && sb_.done()); },
+                              max_cycles);
     }
 
     Sim<Vrgb565_to_hsv>& sim() { return sim_; }

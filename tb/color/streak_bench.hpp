@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated 8-colour streak_finder: label frames in, record words checked against the golden model.
+// Test bench around a verilated 8-color streak_finder: label frames in, record words checked
+// against the golden model.
 #pragma once
 
 #include <cstdint>
@@ -18,7 +19,7 @@ namespace helios::tb::color {
 
 class StreakBench {
 public:
-    static constexpr int kColours = 8;
+    static constexpr int kColors = 8;
     static constexpr int kMaxWidth = 640;
     static constexpr int kMaxHeight = 480;
     // Pixel handshake to record handshake: event FIFO write, then the output register.
@@ -26,9 +27,11 @@ public:
 
     // add_sink=false leaves the sink unclocked (tready low) until attach_sink().
     StreakBench(StallConfig stall, uint64_t seed, bool add_sink = true)
-        : sim_(seed), src_(HELIOS_AXIS_SLAVE(sim_.dut(), s_axis), stall),
-          sink_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis), stall, true), sb_("streaks"),
-          model_(kColours, kMaxWidth, kMaxHeight) {
+        : sim_(seed),
+          src_(HELIOS_AXIS_SLAVE(sim_.dut(), s_axis), stall),
+          sink_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis), stall, true),
+          sb_("streaks"),
+          model_(kColors, kMaxWidth, kMaxHeight) {
         sink_.on_beat = [this](const Beat& b, uint64_t c) {
             if (check_) sb_.check(b, c);
         };
@@ -61,12 +64,14 @@ public:
         sim_.dut().height_i = static_cast<SData>(f.height);
         for (int y = 0; y < f.height; ++y)
             for (int x = 0; x < f.width; ++x)
-                push_beat(f.labels[static_cast<size_t>(y * f.width + x)], x == f.width - 1, x == 0 && y == 0, f.width, f.height);
+                push_beat(f.labels[static_cast<size_t>(y * f.width + x)], x == f.width - 1,
+                          x == 0 && y == 0, f.width, f.height);
         return sim_.run_until([this] { return src_.idle(); }, max_cycles);
     }
 
     bool drain(uint64_t max_cycles) {
-        return sim_.run_until([this] { return !sb_.ok() || (src_.idle() && sb_.done()); }, max_cycles);
+        return sim_.run_until([this] { return !sb_.ok() || (src_.idle() && sb_.done()); },
+                              max_cycles);
     }
     // For lossy runs: until nothing has come out for `quiet` cycles.
     bool drain_quiet(uint64_t quiet, uint64_t max_cycles) {

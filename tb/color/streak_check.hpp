@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Checks a streak record stream that lost words to overflow against the golden stream: nothing lost silently.
+// Checks a streak record stream that lost words to overflow against the golden stream: nothing lost
+// silently.
 #pragma once
 
 #include <cstdint>
@@ -46,12 +47,14 @@ inline std::vector<WordFrame> split_frames(const std::vector<Beat>& beats) {
 // each frame's first word, and dropped_o equal to the number of words left out. (Tests that
 // call this never stall a whole frame, so no end of frame may be lost.)
 inline ::testing::AssertionResult lossy_stream_ok(const std::vector<golden::StreakOut>& golden_out,
-                                                  const std::vector<Beat>& got, uint64_t dropped_o, bool overflow_o) {
+                                                  const std::vector<Beat>& got, uint64_t dropped_o,
+                                                  bool overflow_o) {
     std::vector<Beat> want;
     for (const auto& g : golden_out) want.push_back(Beat{g.data, g.last, g.user});
     const std::vector<WordFrame> wf = split_frames(want), gf = split_frames(got);
     if (wf.size() != gf.size())
-        return ::testing::AssertionFailure() << "frames: golden " << wf.size() << ", received " << gf.size();
+        return ::testing::AssertionFailure()
+               << "frames: golden " << wf.size() << ", received " << gf.size();
     uint64_t lost = 0;
     for (size_t f = 0; f < wf.size(); ++f) {
         const WordFrame &w = wf[f], &g = gf[f];
@@ -59,22 +62,29 @@ inline ::testing::AssertionResult lossy_stream_ok(const std::vector<golden::Stre
         for (uint32_t r : g.records) {
             while (j < w.records.size() && w.records[j] != r) ++j;
             if (j == w.records.size())
-                return ::testing::AssertionFailure() << "frame " << f << ": record " << hex(r)
-                                                     << " is not in the golden order (duplicated, reordered or wrong)";
+                return ::testing::AssertionFailure()
+                       << "frame " << f << ": record " << hex(r)
+                       << " is not in the golden order (duplicated, reordered or wrong)";
             ++j;
         }
         const bool frame_lost = g.records.size() < w.records.size();
-        const uint32_t want_end = golden::frame_end_word(static_cast<uint32_t>(w.records.size()), frame_lost);
+        const uint32_t want_end =
+            helios::formats::color::frame_end(static_cast<uint32_t>(w.records.size()), frame_lost);
         if (!g.has_end || g.end != want_end)
-            return ::testing::AssertionFailure() << "frame " << f << ": end word " << hex(g.end) << ", want " << hex(want_end);
-        if (!g.first_user) return ::testing::AssertionFailure() << "frame " << f << ": first word without tuser";
+            return ::testing::AssertionFailure()
+                   << "frame " << f << ": end word " << hex(g.end) << ", want " << hex(want_end);
+        if (!g.first_user)
+            return ::testing::AssertionFailure() << "frame " << f << ": first word without tuser";
         lost += w.records.size() - g.records.size();
     }
     if (lost != dropped_o)
-        return ::testing::AssertionFailure() << "dropped_o = " << dropped_o << " but " << lost << " records are missing";
+        return ::testing::AssertionFailure()
+               << "dropped_o = " << dropped_o << " but " << lost << " records are missing";
     if (overflow_o != (lost > 0))
-        return ::testing::AssertionFailure() << "overflow_o = " << overflow_o << " with " << lost << " missing";
-    return ::testing::AssertionSuccess() << lost << " of " << want.size() << " words dropped and counted";
+        return ::testing::AssertionFailure()
+               << "overflow_o = " << overflow_o << " with " << lost << " missing";
+    return ::testing::AssertionSuccess()
+           << lost << " of " << want.size() << " words dropped and counted";
 }
 
 }  // namespace helios::tb::color

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// hsv_threshold RTL (8 colours) against the golden model: wrapping hues, per-frame sampling of the bounds, all stall modes.
+// hsv_threshold RTL (8 colors) against the golden model: wrapping hues, per-frame sampling of the
+// bounds, all stall modes.
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -36,9 +37,13 @@ std::vector<HsvBounds> fixed_bounds() {
 std::vector<HsvBounds> random_bounds(std::mt19937_64& rng) {
     std::vector<HsvBounds> b(8);
     for (auto& x : b) {
-        auto byte = [&rng](unsigned m) { return static_cast<uint8_t>(rng() % m); };
-        x = HsvBounds{byte(180), byte(180), byte(128), static_cast<uint8_t>(128 + byte(128)), byte(128),
-                      static_cast<uint8_t>(128 + byte(128)), (rng() % 8) != 0};
+        auto byte = [&rng](unsigned m) {
+            return static_cast<uint8_t>(rng() % m);
+        };
+        x = HsvBounds{byte(180),       byte(180),
+                      byte(128),       static_cast<uint8_t>(128 + byte(128)),
+                      byte(128),       static_cast<uint8_t>(128 + byte(128)),
+                      (rng() % 8) != 0};
     }
     return b;
 }
@@ -46,7 +51,9 @@ std::vector<HsvBounds> random_bounds(std::mt19937_64& rng) {
 class ThresholdBench {
 public:
     explicit ThresholdBench(StallConfig stall, uint64_t seed)
-        : sim_(seed), src_(source_signals(sim_.dut()), stall), sink_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis), stall, false),
+        : sim_(seed),
+          src_(source_signals(sim_.dut()), stall),
+          sink_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis), stall, false),
           sb_("labels") {
         sink_.on_beat = sb_.checker();
         sim_.add(src_);
@@ -57,7 +64,7 @@ public:
     void push(const std::vector<Hsv>& hsv, int w, int h, const std::vector<HsvBounds>& bounds) {
         std::vector<uint64_t> in, want;
         for (const Hsv& p : hsv) {
-            in.push_back(helios::golden::hsv_word(p));
+            in.push_back(helios::formats::color::pack_hsv(p));
             want.push_back(helios::golden::hsv_label(p, bounds));
         }
         src_.push_frame(in, w, h);
@@ -91,24 +98,27 @@ TEST_P(ThresholdStall, BitExactAndBoundsSampledPerFrame) {
     std::mt19937_64 rng(seed);
     ThresholdBench b(make_stall(mode, seed), seed);
 
-    // Frame 1: every RGB565 colour's HSV with the fixed settings. Frame 2: random HSV triples
+    // Frame 1: every RGB565 color's HSV with the fixed settings. Frame 2: random HSV triples
     // (values the converter may never produce) with random settings, written while frame 1
     // is still streaming: frame 1 must not see them.
-    std::vector<Hsv> colours;
-    for (uint32_t i = 0; i < 65536; ++i) colours.push_back(helios::golden::rgb565_to_hsv(static_cast<uint16_t>(i)));
+    std::vector<Hsv> colors;
+    for (uint32_t i = 0; i < 65536; ++i)
+        colors.push_back(helios::golden::rgb565_to_hsv(static_cast<uint16_t>(i)));
     std::vector<Hsv> triples(128 * 64);
     for (Hsv& p : triples)
-        p = Hsv{static_cast<uint8_t>(rng() % 180), static_cast<uint8_t>(rng()), static_cast<uint8_t>(rng())};
+        p = Hsv{static_cast<uint8_t>(rng() % 180), static_cast<uint8_t>(rng()),
+                static_cast<uint8_t>(rng())};
     const std::vector<HsvBounds> first = fixed_bounds();
     const std::vector<HsvBounds> second = random_bounds(rng);
 
     apply_bounds(b.sim().dut(), std::span<const HsvBounds>(first));
-    b.push(colours, 256, 256, first);
+    b.push(colors, 256, 256, first);
     b.push(triples, 128, 64, second);
     ASSERT_TRUE(b.sim().run_until([&] { return b.source().sent() >= 100; }, 10000));
     apply_bounds(b.sim().dut(), std::span<const HsvBounds>(second));
-    ASSERT_TRUE(b.sim().run_until([&] { return !b.scoreboard().ok() || (b.source().idle() && b.scoreboard().done()); },
-                                  10 * (65536 + 128 * 64)))
+    ASSERT_TRUE(b.sim().run_until(
+        [&] { return !b.scoreboard().ok() || (b.source().idle() && b.scoreboard().done()); },
+        10 * (65536 + 128 * 64)))
         << "hang: " << b.scoreboard().summary();
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
 }
@@ -121,7 +131,8 @@ TEST(ThresholdCycles, OneStageOnePixelPerClock) {
     std::vector<Hsv> px(100 * 10, Hsv{0, 255, 255});
     apply_bounds(b.sim().dut(), std::span<const HsvBounds>(fixed_bounds()));
     b.push(px, 100, 10, fixed_bounds());
-    ASSERT_TRUE(b.sim().run_until([&] { return b.source().idle() && b.scoreboard().done(); }, 10000));
+    ASSERT_TRUE(
+        b.sim().run_until([&] { return b.source().idle() && b.scoreboard().done(); }, 10000));
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
     const FrameCycles c = measure_cycles(b.source(), b.sink());
     EXPECT_EQ(c.latency(), 1);

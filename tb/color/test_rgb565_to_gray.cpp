@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// rgb565_to_gray RTL against the golden model: all 65,536 colours and a real photograph, all stall modes, exact cycles.
+// rgb565_to_gray RTL against the golden model: all 65,536 colors and a real photograph, all stall
+// modes, exact cycles.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ namespace {
 
 using namespace helios::tb;
 
-std::vector<uint16_t> every_colour() {
+std::vector<uint16_t> every_color() {
     std::vector<uint16_t> v(65536);
     for (uint32_t i = 0; i < v.size(); ++i) v[i] = static_cast<uint16_t>(i);
     return v;
@@ -24,14 +25,15 @@ std::vector<uint16_t> every_colour() {
 
 class GrayStall : public ::testing::TestWithParam<StallMode> {};
 
-TEST_P(GrayStall, EveryColourAndAPhotographBitExact) {
+TEST_P(GrayStall, EveryColorAndAPhotographBitExact) {
     const StallMode mode = GetParam();
     const uint64_t seed = seed_from_env(500 + static_cast<uint64_t>(mode));
     HELIOS_SCOPED_SEED(seed, mode);
     GrayBench b(make_stall(mode, seed), seed);
 
-    b.push(every_colour(), 256, 256);
-    cv::Mat rgb = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png", cv::IMREAD_COLOR);
+    b.push(every_color(), 256, 256);
+    cv::Mat rgb =
+        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png", cv::IMREAD_COLOR);
     ASSERT_FALSE(rgb.empty());
     cv::cvtColor(rgb, rgb, cv::COLOR_BGR2RGB);
     b.push(helios::golden::rgb888_to_rgb565(rgb), rgb.cols, rgb.rows);
@@ -46,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(Modes, GrayStall, ::testing::ValuesIn(all_stall_modes()
 
 TEST(GrayCycles, OnePixelPerClockExact) {
     GrayBench b({}, 1);
-    b.push(every_colour(), 256, 256);
+    b.push(every_color(), 256, 256);
     ASSERT_TRUE(b.run(200000));
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
     const FrameCycles c = b.cycles();

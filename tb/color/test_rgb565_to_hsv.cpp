@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
-// rgb565_to_hsv RTL against the golden model: all 65,536 colours and photographs, all stall modes, exact cycles.
+// rgb565_to_hsv RTL against the golden model: all 65,536 colors and photographs, all stall modes,
+// exact cycles.
 #include <cstdint>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "color_scenes.hpp"
-#include "hsv_bench.hpp"
 #include "helios/tb/gtest_support.hpp"
+#include "hsv_bench.hpp"
 
 namespace {
 
@@ -16,12 +17,12 @@ using namespace helios::tb::color;
 
 class HsvStall : public ::testing::TestWithParam<StallMode> {};
 
-TEST_P(HsvStall, EveryColourAndPhotographsBitExact) {
+TEST_P(HsvStall, EveryColorAndPhotographsBitExact) {
     const StallMode mode = GetParam();
     const uint64_t seed = seed_from_env(700 + static_cast<uint64_t>(mode));
     HELIOS_SCOPED_SEED(seed, mode);
     HsvBench b(make_stall(mode, seed), seed);
-    const Rgb565Frame all = every_colour();
+    const Rgb565Frame all = every_color();
     const Rgb565Frame fruits = photograph(HELIOS_VECTORS_DIR, "fruits_160x120.png");
     const Rgb565Frame aero = photograph(HELIOS_VECTORS_DIR, "aero3_640x480.png");
     b.push(all.pixels, all.width, all.height);
@@ -38,7 +39,7 @@ INSTANTIATE_TEST_SUITE_P(Modes, HsvStall, ::testing::ValuesIn(all_stall_modes())
 
 TEST(HsvCycles, FiveStagesOnePixelPerClock) {
     HsvBench b({}, 1);
-    const Rgb565Frame all = every_colour();
+    const Rgb565Frame all = every_color();
     b.push(all.pixels, all.width, all.height);
     ASSERT_TRUE(b.run(200000));
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());

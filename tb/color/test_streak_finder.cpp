@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak_finder RTL (8 colours) against the golden model: exact streams, framing errors, and overflow that is never silent.
+// streak_finder RTL (8 colors) against the golden model: exact streams, framing errors, and
+// overflow that is never silent.
 #include <cstdint>
 #include <vector>
 
@@ -17,16 +18,18 @@ using namespace helios::tb::color;
 
 class StreakStall : public ::testing::TestWithParam<StallMode> {};
 
-// Sparse masks: runs at both row ends, one-pixel runs, overlapping colours, several sizes
+// Sparse masks: runs at both row ends, one-pixel runs, overlapping colors, several sizes
 // (the 640x480 maximum, an odd one, the 2x1 minimum); every word must match.
 TEST_P(StreakStall, BlobFramesBitExact) {
     const StallMode mode = GetParam();
     const uint64_t seed = seed_from_env(900 + static_cast<uint64_t>(mode));
     HELIOS_SCOPED_SEED(seed, mode);
     StreakBench b(make_stall(mode, seed), seed);
-    const std::vector<LabelFrame> frames{blob_labels(640, 480, 8, seed), blob_labels(97, 31, 8, seed + 1),
-                                         LabelFrame{{0xff, 0x0f}, 2, 1}, blob_labels(33, 7, 8, seed + 2)};
-    for (const LabelFrame& f : frames) ASSERT_TRUE(b.frame(f, 20 * f.labels.size())) << "source hang";
+    const std::vector<LabelFrame> frames{
+        blob_labels(640, 480, 8, seed), blob_labels(97, 31, 8, seed + 1),
+        LabelFrame{{0xff, 0x0f}, 2, 1}, blob_labels(33, 7, 8, seed + 2)};
+    for (const LabelFrame& f : frames)
+        ASSERT_TRUE(b.frame(f, 20 * f.labels.size())) << "source hang";
     ASSERT_TRUE(b.drain(100000)) << "hang: " << b.scoreboard().summary();
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
     EXPECT_EQ(b.sim().dut().dropped_o, 0u);
@@ -47,7 +50,7 @@ TEST_P(StreakStall, CheckerboardOverflowIsCounted) {
     ASSERT_TRUE(b.drain_quiet(50, 1000000));
     const auto& d = b.sim().dut();
     EXPECT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
-    // 8 colours ending a run every other pixel is 4 words per clock: it must overflow.
+    // 8 colors ending a run every other pixel is 4 words per clock: it must overflow.
     EXPECT_GT(d.dropped_o, 0u);
     EXPECT_EQ(d.frame_err_o, 0);
 }
@@ -88,7 +91,8 @@ TEST(StreakOverflow, ClearThenExactAgain) {
     const size_t golden_before = b.model().out().size();
     ASSERT_TRUE(b.frame(blob_labels(200, 50, 8, 6), 100000));
     ASSERT_TRUE(b.drain_quiet(50, 100000));
-    const std::vector<Beat> got(b.sink().beats().begin() + static_cast<long>(before), b.sink().beats().end());
+    const std::vector<Beat> got(b.sink().beats().begin() + static_cast<long>(before),
+                                b.sink().beats().end());
     ASSERT_EQ(got.size(), b.model().out().size() - golden_before);
     for (size_t i = 0; i < got.size(); ++i) {
         const auto& w = b.model().out()[golden_before + i];
@@ -111,14 +115,17 @@ TEST_P(StreakFraming, BrokenStreamsFollowTheSpec) {
     d.width_i = w;
     d.height_i = h;
     for (int i = 0; i < 3; ++i) b.push_beat(0x5a, false, false, w, h);  // outside a frame
-    // A frame cut after 2.5 rows, colours 0..2 open at the cut, tlast once in the wrong place.
+    // A frame cut after 2.5 rows, colors 0..2 open at the cut, tlast once in the wrong place.
     for (int i = 0; i < 25; ++i) {
         const int x = i % w;
-        b.push_beat(static_cast<uint8_t>(x >= 3 ? 0x07 : 0x80), x == w - 1 || i == 13, i == 0, w, h);
+        b.push_beat(static_cast<uint8_t>(x >= 3 ? 0x07 : 0x80), x == w - 1 || i == 13, i == 0, w,
+                    h);
     }
-    // The frame that cut it, complete (runs of three in two colours: sparse enough that no
+    // The frame that cut it, complete (runs of three in two colors: sparse enough that no
     // stall pattern overflows), then an empty one.
-    for (int i = 0; i < w * h; ++i) b.push_beat(static_cast<uint8_t>(((i / 3) & 1) ? 0x21 : 0x00), i % w == w - 1, i == 0, w, h);
+    for (int i = 0; i < w * h; ++i)
+        b.push_beat(static_cast<uint8_t>(((i / 3) & 1) ? 0x21 : 0x00), i % w == w - 1, i == 0, w,
+                    h);
     for (int i = 0; i < w * h; ++i) b.push_beat(0, i % w == w - 1, i == 0, w, h);
     ASSERT_TRUE(b.drain(10000)) << "hang: " << b.scoreboard().summary();
     EXPECT_EQ(d.dropped_o, 0u);
@@ -160,8 +167,10 @@ TEST(StreakCycles, RecordTwoCyclesAfterItsPixelAndOnePixelPerClock) {
     ASSERT_EQ(b.sink().received(), 2u);
     const uint64_t first_in = b.source().first_cycle();
     EXPECT_EQ(b.source().last_cycle() - first_in, 15u) << "one pixel per clock";
-    EXPECT_EQ(static_cast<int64_t>(b.sink().beat_cycles()[0] - first_in), 1 + StreakBench::kLatency);
-    EXPECT_EQ(static_cast<int64_t>(b.sink().beat_cycles()[1] - b.source().last_cycle()), StreakBench::kLatency);
+    EXPECT_EQ(static_cast<int64_t>(b.sink().beat_cycles()[0] - first_in),
+              1 + StreakBench::kLatency);
+    EXPECT_EQ(static_cast<int64_t>(b.sink().beat_cycles()[1] - b.source().last_cycle()),
+              StreakBench::kLatency);
 }
 
 }  // namespace

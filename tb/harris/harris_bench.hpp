@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated harris_core: drives frames, predicts both output streams with the golden model, checks them.
+// Test bench around a verilated harris_core: drives frames, predicts both output streams with the
+// golden model, checks them.
 #pragma once
 
 #include <cstdint>
@@ -123,7 +124,7 @@ public:
     void add_settings(const HarrisSettings& s) { settings_.add(s); }
     void expect(const golden::HarrisFrame& g) {
         for (size_t i = 0; i < g.features.size(); ++i) {
-            const golden::Feature f = golden::unpack(g.features[i]);
+            const formats::Feature f = formats::harris::unpack(g.features[i]);
             feat_sb_.expect({g.features[i], false, i == 0, f.x, f.y});
         }
         feat_sb_.expect({g.eof_marker(), true, g.features.empty(), -1, -1});

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// harris_core RTL against the golden model: every output word of both streams, all stall modes, cycle counts, bad streams.
+// harris_core RTL against the golden model: every output word of both streams, all stall modes,
+// cycle counts, bad streams.
 #include <algorithm>
 #include <cstdint>
 #include <random>
@@ -11,9 +12,9 @@
 #include "Vharris_core.h"
 #include "Vharris_core_17x9.h"
 #include "harris_bench.hpp"
-#include "test_images.hpp"
 #include "helios/golden/harris.hpp"
 #include "helios/tb/gtest_support.hpp"
+#include "helios/tb/test_images.hpp"
 
 namespace {
 
@@ -21,13 +22,15 @@ using helios::tb::Beat;
 using helios::tb::HarrisBench;
 using helios::tb::HarrisSettings;
 using helios::tb::HarrisTiming;
-using helios::tb::StallMode;
 using helios::tb::make_stall;
 using helios::tb::seed_from_env;
+using helios::tb::StallMode;
 using namespace helios::tb::images;
 
 // Generous: the slowest stall mode stays below four cycles per input beat.
-uint64_t cycle_budget(uint64_t beats) { return 8 * beats + 100000; }
+uint64_t cycle_budget(uint64_t beats) {
+    return 8 * beats + 100000;
+}
 
 // Every feature of a test must come from a frame with something in it, or the check is weak.
 size_t total_features(const std::vector<helios::golden::HarrisFrame>& frames) {
@@ -75,14 +78,18 @@ TEST_P(HarrisStall, SmallFramesBitExact) {
     HarrisBench<Vharris_core> bench(make_stall(mode, seed), seed);
 
     const cv::Mat crop = load_vector("aero1_crop_61x23.png");
-    const std::vector<cv::Size> sizes = {{17, 9}, {5, 5}, {61, 23}, {33, 7}, {640, 5}, {6, 480}, {13, 13}};
+    const std::vector<cv::Size> sizes = {{17, 9},  {5, 5},   {61, 23}, {33, 7},
+                                         {640, 5}, {6, 480}, {13, 13}};
     std::vector<helios::golden::HarrisFrame> g;
     uint64_t beats = 0;
     g.push_back(bench.push_frame(crop, {crop.cols, crop.rows, 0, false}));
     for (const cv::Size& s : sizes) {
-        g.push_back(bench.push_frame(noise(s.width, s.height, seed + beats), {s.width, s.height, 0, false}));
-        g.push_back(bench.push_frame(checkerboard(s.width, s.height, 3), {s.width, s.height, 0, true}));
-        g.push_back(bench.push_frame(rotated_squares(s.width, s.height, seed), {s.width, s.height, 1, true}));
+        g.push_back(bench.push_frame(noise(s.width, s.height, seed + beats),
+                                     {s.width, s.height, 0, false}));
+        g.push_back(
+            bench.push_frame(checkerboard(s.width, s.height, 3), {s.width, s.height, 0, true}));
+        g.push_back(bench.push_frame(rotated_squares(s.width, s.height, seed),
+                                     {s.width, s.height, 1, true}));
         beats += 3ull * s.area();
     }
     ASSERT_TRUE(bench.run(cycle_budget(beats + 10000))) << "hang: " << bench.summary();
@@ -103,8 +110,10 @@ TEST_P(HarrisStall, ParameterVariant17x9BitExact) {
     std::vector<helios::golden::HarrisFrame> g;
     g.push_back(bench.push_frame(crop, {17, 9, 0, false}));
     for (int i = 0; i < 20; ++i) {
-        g.push_back(bench.push_frame(noise(17, 9, seed + i), {17, 9, static_cast<uint16_t>(i % 4), (i & 1) != 0}));
-        g.push_back(bench.push_frame(noise(5 + i % 12, 5 + i % 4, seed + 100 + i), {5 + i % 12, 5 + i % 4, 0, (i & 2) != 0}));
+        g.push_back(bench.push_frame(noise(17, 9, seed + i),
+                                     {17, 9, static_cast<uint16_t>(i % 4), (i & 1) != 0}));
+        g.push_back(bench.push_frame(noise(5 + i % 12, 5 + i % 4, seed + 100 + i),
+                                     {5 + i % 12, 5 + i % 4, 0, (i & 2) != 0}));
     }
     g.push_back(bench.push_frame(checkerboard(17, 9, 2), {17, 9, 0, false}));
     g.push_back(bench.push_frame(flat(17, 9, 255), {17, 9, 0, false}));
@@ -150,7 +159,8 @@ TEST(HarrisCycles, BackToBackFramePeriodExact) {
     for (size_t i = 1; i < starts.size(); ++i)
         EXPECT_EQ(starts[i] - starts[i - 1], HarrisTiming::frame_period(w, h)) << "frame " << i;
     const auto c = bench.strength_cycles();
-    EXPECT_EQ(c.frame_cycles(), 3 * HarrisTiming::frame_period(w, h) + HarrisTiming::frame_cycles(w, h));
+    EXPECT_EQ(c.frame_cycles(),
+              3 * HarrisTiming::frame_period(w, h) + HarrisTiming::frame_cycles(w, h));
 }
 
 // Two different random power-up states give the same, correct output: the reset covers
@@ -204,8 +214,7 @@ TEST_P(HarrisBadStream, GarbageNeverHangsAndResynchronises) {
     for (int i = 0; i < 40; ++i) beats.push_back({rng() & 0xff, false, false});
     const cv::Mat crop = load_vector("aero1_crop_17x9.png");
     for (int k = 0; k < 2; ++k)
-        for (int i = 0; i < w * h; ++i)
-            beats.push_back({crop.data[i], (i % w) == w - 1, i == 0});
+        for (int i = 0; i < w * h; ++i) beats.push_back({crop.data[i], (i % w) == w - 1, i == 0});
 
     for (const Beat& b : beats) bench.push_beat(b);
     const std::vector<cv::Mat> frames = frames_from_stream(beats, w, h);
@@ -214,7 +223,8 @@ TEST_P(HarrisBadStream, GarbageNeverHangsAndResynchronises) {
         bench.add_settings({w, h, 0, false});
         bench.expect(helios::golden::harris(f, {w, h, 0, false}));
     }
-    ASSERT_TRUE(bench.run(cycle_budget(beats.size() + frames.size() * 300))) << "hang: " << bench.summary();
+    ASSERT_TRUE(bench.run(cycle_budget(beats.size() + frames.size() * 300)))
+        << "hang: " << bench.summary();
     HELIOS_ASSERT_SCOREBOARD(bench.feature_scoreboard());
     HELIOS_ASSERT_SCOREBOARD(bench.strength_scoreboard());
     // Cut frames, misplaced tlast and beats outside a frame were all seen.
@@ -232,7 +242,8 @@ TEST(HarrisErrors, EachFlagAndClear) {
         const char* name;
         uint8_t flag;
     };
-    for (const Case c : {Case{"cut", 0x1}, Case{"tlast", 0x2}, Case{"outside", 0x4}, Case{"size", 0x8}}) {
+    for (const Case c :
+         {Case{"cut", 0x1}, Case{"tlast", 0x2}, Case{"outside", 0x4}, Case{"size", 0x8}}) {
         SCOPED_TRACE(c.name);
         HarrisBench<Vharris_core_17x9> bench;
         std::vector<Beat> beats;
@@ -249,7 +260,8 @@ TEST(HarrisErrors, EachFlagAndClear) {
         const auto frames = frames_from_stream(beats, w, h);
         for (const cv::Mat& f : frames) {
             // A size outside 5..17 x 5..9 is processed as the build's 17x9.
-            bench.add_settings(c.flag == 0x8 ? HarrisSettings{18, 9, 0, false} : HarrisSettings{w, h, 0, false});
+            bench.add_settings(c.flag == 0x8 ? HarrisSettings{18, 9, 0, false}
+                                             : HarrisSettings{w, h, 0, false});
             bench.expect(helios::golden::harris(f, {w, h, 0, false}));
         }
         ASSERT_TRUE(bench.run(cycle_budget(4 * w * h))) << bench.summary();

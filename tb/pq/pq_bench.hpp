@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated pq_core: replays word streams, predicts the output with the golden stream model, checks it.
+// Test bench around a verilated pq_core: replays word streams, predicts the output with the golden
+// stream model, checks it.
 #pragma once
 
 #include <cstdint>
@@ -36,10 +37,11 @@ struct PqTiming {
 
 // Builds the words of one well-formed frame: tuser on the first word, then the marker (with
 // tuser when the frame is empty). The marker's data is the Harris count, which the core ignores.
-inline std::vector<golden::PqWord> pq_frame_words(const std::vector<golden::PqFeature>& feats,
+inline std::vector<golden::PqWord> pq_frame_words(const std::vector<formats::Feature>& feats,
                                                   const golden::PqConfig& cfg) {
     std::vector<golden::PqWord> w;
-    for (size_t i = 0; i < feats.size(); ++i) w.push_back({golden::pq_pack(feats[i], cfg), false, i == 0});
+    for (size_t i = 0; i < feats.size(); ++i)
+        w.push_back({cfg.layout().pack(feats[i]), false, i == 0});
     w.push_back({feats.size() & ((uint64_t{1} << cfg.count_bits()) - 1), true, feats.empty()});
     return w;
 }
@@ -51,7 +53,10 @@ template <class Model, class T>
 class PqSettingsAgent : public Agent {
 public:
     PqSettingsAgent(Model& dut, const AxisSource<T>& src, unsigned dist_bits, uint64_t seed)
-        : dut_(dut), src_(src), mask_((uint64_t{1} << dist_bits) - 1), rng_(make_rng(seed, kStream)) {}
+        : dut_(dut),
+          src_(src),
+          mask_((uint64_t{1} << dist_bits) - 1),
+          rng_(make_rng(seed, kStream)) {}
 
     // dist_of_word[i] is the D of word i's frame when word i is a first word, else -1.
     void set(std::vector<int64_t> dist_of_word) { dist_of_word_ = std::move(dist_of_word); }
@@ -109,7 +114,7 @@ public:
     const golden::PqConfig& config() const { return cfg_; }
 
     // A well-formed frame with its minimum distance.
-    void push_frame(const std::vector<golden::PqFeature>& feats, uint64_t min_dist) {
+    void push_frame(const std::vector<formats::Feature>& feats, uint64_t min_dist) {
         push_words(pq_frame_words(feats, cfg_), {min_dist});
     }
     // Raw words; `dists` holds the D of each frame that starts in them (docs/pq.md section 2).
@@ -134,9 +139,10 @@ public:
             }
             settings_.set(std::move(dist_of_word));
             settings_.drive(sim_.cycle());  // the coming edge may already take the first word
-            result_ = golden::pq_stream(words_, [this](size_t k) { return dists_.at(k); }, cfg_);
+            result_ = golden::pq_stream(
+                words_, [this](size_t k) { return dists_.at(k); }, cfg_);
             for (const golden::PqWord& w : result_.out) {
-                const golden::PqFeature f = golden::pq_unpack(w.data, cfg_);
+                const formats::Feature f = cfg_.layout().unpack(w.data);
                 sb_.expect({w.data, w.last, w.user, w.last ? -1 : static_cast<int>(f.x),
                             w.last ? -1 : static_cast<int>(f.y)});
             }

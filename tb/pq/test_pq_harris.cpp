@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// pq_core fed by the Harris RTL: the two verilated cores ticked in lockstep on real and synthetic frames, all stall modes.
+// pq_core fed by the Harris RTL: the two verilated cores ticked in lockstep on real and synthetic
+// frames, all stall modes.
 #include <algorithm>
 #include <cstdint>
 #include <iostream>
@@ -14,7 +15,6 @@
 #include "Vharris_core.h"
 #include "Vpq_core.h"
 #include "harris_bench.hpp"
-#include "test_images.hpp"
 #include "helios/golden/harris.hpp"
 #include "helios/golden/pq.hpp"
 #include "helios/golden/pq_stream.hpp"
@@ -22,6 +22,7 @@
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/scoreboard.hpp"
 #include "helios/tb/sim.hpp"
+#include "helios/tb/test_images.hpp"
 #include "pq_bench.hpp"
 
 namespace {
@@ -39,8 +40,12 @@ using helios::tb::StallMode;
 
 const hg::PqConfig kCfg{};
 
-cv::Mat load_gray(const std::string& name) { return helios::tb::images::load_vector(name); }
-cv::Mat checkerboard(int w, int h, int cell) { return helios::tb::images::checkerboard(w, h, cell, 20, 200); }
+cv::Mat load_gray(const std::string& name) {
+    return helios::tb::images::load_vector(name);
+}
+cv::Mat checkerboard(int w, int h, int cell) {
+    return helios::tb::images::checkerboard(w, h, cell, 20, 200);
+}
 using helios::tb::images::noise;
 
 // The wire between the two models. Registered with the Harris Sim, so sample() runs just before
@@ -67,7 +72,8 @@ public:
             ++stalls_;
             return;
         }
-        words_.push_back({h_.m_axis_feat_tdata, h_.m_axis_feat_tlast != 0, h_.m_axis_feat_tuser != 0});
+        words_.push_back(
+            {h_.m_axis_feat_tdata, h_.m_axis_feat_tlast != 0, h_.m_axis_feat_tuser != 0});
         if (h_.m_axis_feat_tlast) {
             ++frame_;
             marker_cycles_.push_back(cycle);
@@ -166,8 +172,8 @@ ChainResult run_chain(const std::vector<ChainFrame>& frames, StallConfig stall, 
                           f.gray.cols, f.gray.rows);
         settings.add(HarrisSettings{f.gray.cols, f.gray.rows, 0, f.nms});
     }
-    const hg::PqStreamResult want =
-        hg::pq_stream(link_expected, [&](size_t k) { return dists.at(k); }, kCfg);
+    const hg::PqStreamResult want = hg::pq_stream(
+        link_expected, [&](size_t k) { return dists.at(k); }, kCfg);
     EXPECT_EQ(want.lists.size(), frames.size());
     for (const hg::PqWord& w : want.out) sb.expect({w.data, w.last, w.user});
 
@@ -237,7 +243,8 @@ TEST_P(PqHarrisChain, RealAndSyntheticFramesBitExact) {
         // Each list's first word leaves exactly 3 clocks after its Harris marker.
         ASSERT_EQ(r.out_user_cycles.size(), frames.size());
         for (size_t i = 0; i < frames.size(); ++i)
-            EXPECT_EQ(r.out_user_cycles[i] - r.marker_cycles[i], helios::tb::PqTiming::kMarkerToFirstOut);
+            EXPECT_EQ(r.out_user_cycles[i] - r.marker_cycles[i],
+                      helios::tb::PqTiming::kMarkerToFirstOut);
     }
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// pq_core RTL against the golden model on synthetic feature streams: the edge cases, random frames, bad streams, all stall modes; exact cycle counts.
+// pq_core RTL against the golden model on synthetic feature streams: the edge cases, random frames,
+// bad streams, all stall modes; exact cycle counts.
 #include <cstdint>
 #include <iostream>
 #include <random>
@@ -19,22 +20,24 @@
 namespace {
 
 namespace hg = helios::golden;
+using helios::tb::make_stall;
 using helios::tb::PqBench;
 using helios::tb::PqCase;
 using helios::tb::PqTiming;
-using helios::tb::StallMode;
-using helios::tb::make_stall;
 using helios::tb::seed_from_env;
-using List = std::vector<hg::PqFeature>;
+using helios::tb::StallMode;
+using List = std::vector<helios::formats::Feature>;
 
-const hg::PqConfig kCfg{};             // Vpq_core: N = 20 on the Harris word
+const hg::PqConfig kCfg{};              // Vpq_core: N = 20 on the Harris word
 const hg::PqConfig kCfgN4{4, 5, 6, 5};  // Vpq_core_n4
 
 using Bench = PqBench<Vpq_core, IData>;
 using BenchN4 = PqBench<Vpq_core_n4, SData>;
 
 // Generous: the slowest stall mode stays well below ten cycles per word.
-uint64_t cycle_budget(uint64_t words) { return 10 * words + 10000; }
+uint64_t cycle_budget(uint64_t words) {
+    return 10 * words + 10000;
+}
 
 template <class B>
 size_t push_cases(B& bench, const std::vector<PqCase>& cases) {
@@ -114,7 +117,8 @@ void random_frames(B& bench, const hg::PqConfig& cfg, uint64_t seed, int frames)
         const size_t count = rng() % (4 * static_cast<size_t>(cfg.n) + 1);
         const uint32_t w = 1 + static_cast<uint32_t>(rng() % std::min<uint32_t>(xm + 1, 80));
         const uint32_t h = 1 + static_cast<uint32_t>(rng() % std::min<uint32_t>(ym + 1, 60));
-        const uint32_t x0 = static_cast<uint32_t>(rng() % (xm + 1)), y0 = static_cast<uint32_t>(rng() % (ym + 1));
+        const uint32_t x0 = static_cast<uint32_t>(rng() % (xm + 1)),
+                       y0 = static_cast<uint32_t>(rng() % (ym + 1));
         const uint32_t smax = 1 + static_cast<uint32_t>(rng() % 12);
         uint64_t d = rng() % 24;
         if (rng() % 10 == 0) d = 0;
@@ -158,7 +162,8 @@ TEST_P(PqStall, BadStreamNeverHangsAndMatchesGolden) {
     for (int i = 0; i < 4000; ++i) {
         hg::PqWord w;
         const uint32_t s = rng() % 5 == 0 ? 0 : 1 + static_cast<uint32_t>(rng() % 9);
-        w.data = hg::pq_pack({s, static_cast<uint32_t>(rng() % 40), static_cast<uint32_t>(rng() % 30)}, kCfg) |
+        w.data = kCfg.layout().pack(
+                     {s, static_cast<uint32_t>(rng() % 40), static_cast<uint32_t>(rng() % 30)}) |
                  (s == 0 ? rng() % 512 : 0);
         w.last = rng() % 23 == 0;
         w.user = rng() % 17 == 0;
@@ -166,8 +171,7 @@ TEST_P(PqStall, BadStreamNeverHangsAndMatchesGolden) {
     }
     words.push_back({0, true, false});  // end the last frame
     // Then a clean frame: the core has resynchronised.
-    const auto clean = helios::tb::pq_frame_words(
-        {{5, 1, 1}, {6, 2, 1}, {4, 30, 20}}, kCfg);
+    const auto clean = helios::tb::pq_frame_words({{5, 1, 1}, {6, 2, 1}, {4, 30, 20}}, kCfg);
     words.insert(words.end(), clean.begin(), clean.end());
 
     const std::vector<bool> first = hg::pq_first_words(words);
@@ -201,9 +205,10 @@ TEST(PqByHand, ChainedCaseLosesTheFirstFeature) {
     bench.push_frame({{4, 50, 50}, {4, 52, 50}, {4, 300, 50}, {4, 51, 57}}, d);
     ASSERT_TRUE(bench.run(1000)) << bench.summary();
     const std::vector<uint64_t> want = {
-        hg::pq_pack({8, 112, 100}, kCfg), 1,
-        hg::pq_pack({9, 100, 100}, kCfg), 1,
-        hg::pq_pack({4, 50, 50}, kCfg), hg::pq_pack({4, 300, 50}, kCfg), hg::pq_pack({4, 51, 57}, kCfg), 3};
+        kCfg.layout().pack({8, 112, 100}), 1,
+        kCfg.layout().pack({9, 100, 100}), 1,
+        kCfg.layout().pack({4, 50, 50}),   kCfg.layout().pack({4, 300, 50}),
+        kCfg.layout().pack({4, 51, 57}),   3};
     EXPECT_EQ(bench.sink().data(), want);
     const auto& beats = bench.sink().beats();
     ASSERT_EQ(beats.size(), want.size());
@@ -286,9 +291,11 @@ TEST(PqErrors, EachFlagAndClear) {
         std::vector<hg::PqWord> words;
         uint8_t flag;
     };
-    const uint64_t a = hg::pq_pack({5, 1, 1}, kCfg);
+    const uint64_t a = kCfg.layout().pack({5, 1, 1});
     const std::vector<Case> cases = {
-        {"zero strength", {{a, false, true}, {7, false, false}, {1, true, false}}, hg::kPqErrZeroStrength},
+        {"zero strength",
+         {{a, false, true}, {7, false, false}, {1, true, false}},
+         hg::kPqErrZeroStrength},
         {"cut", {{a, false, true}, {a + 1, false, true}, {1, true, false}}, hg::kPqErrCut},
         {"no tuser", {{a, false, false}, {1, true, false}}, hg::kPqErrNoUser},
         {"clean", {{a, false, true}, {1, true, false}}, 0}};

@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
-# Template matcher: RTL against the golden model, with the SRAM model's protocol checks and exact cycle counts.
+# Template matcher: RTL against the golden model, with the SRAM model's protocol checks and exact
+# cycle counts.
+add_library(helios_tb_tm INTERFACE)
+target_include_directories(helios_tb_tm INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helios_tb_tm INTERFACE helios_tb helios_golden_tm)
+
 add_executable(test_tm_rtl test_tm_rtl.cpp)
-target_include_directories(test_tm_rtl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_tm_rtl PRIVATE helios_tb_harris helios_tb_images helios_golden_tm helios_tb_gtest)
+target_link_libraries(test_tm_rtl PRIVATE helios_tb_tm helios_tb_harris helios_tb_gtest
+    helios_model_Vharris_core helios_model_Vtm_core helios_model_Vtm_core_p1
+    helios_model_Vtm_core_p2 helios_model_Vtm_core_p8)
 gtest_discover_tests(test_tm_rtl NO_PRETTY_VALUES PROPERTIES LABELS tm DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Behavioural 32-bit SRAM with a configurable read latency that serves tm_core's SRAM port and checks its protocol.
+// Behavioural 32-bit SRAM with a configurable read latency that serves tm_core's SRAM port and
+// checks its protocol.
 #pragma once
 
 #include <cstdint>
@@ -26,7 +27,10 @@ public:
     // Default: 4 MiB (1 Mi words), latency 3, as on the Helios board.
     explicit SramModel(Model& dut, unsigned latency = 3, size_t words = size_t{1} << 20,
                        uint64_t seed = 1)
-        : dut_(dut), latency_(latency), mem_(words, 0), written_(words, false),
+        : dut_(dut),
+          latency_(latency),
+          mem_(words, 0),
+          written_(words, false),
           rng_(make_rng(seed, kStream)) {
         if (latency < 1) throw std::invalid_argument("SramModel: latency must be at least 1");
         dut_.sram_rdata_i = 0;
@@ -47,7 +51,8 @@ public:
         if (!rd && !wr) return;
         const uint32_t addr = dut_.sram_addr_o;
         if (rd && wr) return fail(cycle, "read and write requested in the same cycle");
-        if (addr >= mem_.size()) return fail(cycle, "address " + std::to_string(addr) + " beyond the device");
+        if (addr >= mem_.size())
+            return fail(cycle, "address " + std::to_string(addr) + " beyond the device");
         if (wr) {
             mem_[addr] = dut_.sram_wdata_o;
             written_[addr] = true;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// tm_core RTL against the golden model: every beat of every pair, known motion, Harris-RTL and synthetic features, all stall modes, cycle counts.
+// tm_core RTL against the golden model: every beat of every pair, known motion, Harris-RTL and
+// synthetic features, all stall modes, cycle counts.
 #include <algorithm>
 #include <cstdint>
 #include <iostream>
@@ -17,85 +18,90 @@
 #include "Vtm_core_p2.h"
 #include "Vtm_core_p8.h"
 #include "harris_bench.hpp"
-#include "test_images.hpp"
 #include "helios/golden/tm.hpp"
 #include "helios/tb/gtest_support.hpp"
+#include "helios/tb/test_images.hpp"
 #include "tm_bench.hpp"
 
 namespace {
 
+using helios::golden::tm_match;
 using helios::golden::TmConfig;
 using helios::golden::TmFeature;
 using helios::golden::TmFrame;
-using helios::golden::tm_match;
 using helios::tb::Beat;
 using helios::tb::FeatureRelease;
+using helios::tb::make_stall;
+using helios::tb::seed_from_env;
 using helios::tb::StallConfig;
 using helios::tb::StallMode;
 using helios::tb::TmBench;
-using helios::tb::make_stall;
-using helios::tb::seed_from_env;
 
 using helios::tb::images::noise;
-cv::Mat load(const std::string& name) { return helios::tb::images::load_vector(name); }
+cv::Mat load(const std::string& name) {
+    return helios::tb::images::load_vector(name);
+}
 
 // Known motion of a real photograph: rotation (degrees) and scale about the centre, then a
 // translation.
 cv::Mat moved(const cv::Mat& m, double angle, double scale, double dx, double dy) {
-  cv::Mat t = cv::getRotationMatrix2D(cv::Point2f(m.cols / 2.0f, m.rows / 2.0f), angle, scale);
-  t.at<double>(0, 2) += dx;
-  t.at<double>(1, 2) += dy;
-  cv::Mat out;
-  cv::warpAffine(m, out, t, m.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  return out;
+    cv::Mat t = cv::getRotationMatrix2D(cv::Point2f(m.cols / 2.0f, m.rows / 2.0f), angle, scale);
+    t.at<double>(0, 2) += dx;
+    t.at<double>(1, 2) += dy;
+    cv::Mat out;
+    cv::warpAffine(m, out, t, m.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    return out;
 }
 
 // Features from the Harris RTL itself (checked against its golden model on the way).
 std::vector<Beat> harris_rtl_features(const cv::Mat& img, uint16_t threshold) {
-  helios::tb::HarrisBench<Vharris_core> hb(StallConfig{}, 7, /*keep=*/true);
-  hb.push_frame(img, {img.cols, img.rows, threshold, true});
-  if (!hb.run(4ull * img.total() + 100000) || !hb.passed())
-    throw std::runtime_error("Harris RTL run failed: " + hb.summary());
-  return hb.features().beats();
+    helios::tb::HarrisBench<Vharris_core> hb(StallConfig{}, 7, /*keep=*/true);
+    hb.push_frame(img, {img.cols, img.rows, threshold, true});
+    if (!hb.run(4ull * img.total() + 100000) || !hb.passed())
+        throw std::runtime_error("Harris RTL run failed: " + hb.summary());
+    return hb.features().beats();
 }
 
 std::vector<TmFeature> positions(const std::vector<Beat>& beats) {
-  std::vector<TmFeature> f;
-  for (const Beat& b : beats)
-    if (!b.last) f.push_back({static_cast<int>((b.data >> 9) & 0x3FF), static_cast<int>(b.data & 0x1FF)});
-  return f;
+    std::vector<TmFeature> f;
+    for (const Beat& b : beats)
+        if (!b.last)
+            f.push_back(
+                {static_cast<int>((b.data >> 9) & 0x3FF), static_cast<int>(b.data & 0x1FF)});
+    return f;
 }
 
 // The outermost five rows and columns (dropped or with clamped windows),
 // plus a dense 6x6 cluster and random positions.
 std::vector<TmFeature> border_and_cluster(cv::Size s, uint64_t seed, size_t random_count) {
-  std::vector<TmFeature> f;
-  for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x) {
-      // Images wider than 20 keep a third of their border band, so a few frames fit the FIFO together.
-      const bool thin = s.width <= 20 || (x + 2 * y) % 3 == 0;
-      const bool border = thin && (x < 5 || y < 5 || x >= s.width - 5 || y >= s.height - 5);
-      const bool cluster = std::abs(x - s.width / 2) < 3 && std::abs(y - s.height / 2) < 3;
-      if (border || cluster) f.push_back({x, y});
-    }
-  std::mt19937_64 rng(seed);
-  for (size_t i = 0; i < random_count; ++i)
-    f.push_back({static_cast<int>(rng() % s.width), static_cast<int>(rng() % s.height)});
-  return f;
+    std::vector<TmFeature> f;
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            // Images wider than 20 keep a third of their border band, so a few frames fit the FIFO
+            // together.
+            const bool thin = s.width <= 20 || (x + 2 * y) % 3 == 0;
+            const bool border = thin && (x < 5 || y < 5 || x >= s.width - 5 || y >= s.height - 5);
+            const bool cluster = std::abs(x - s.width / 2) < 3 && std::abs(y - s.height / 2) < 3;
+            if (border || cluster) f.push_back({x, y});
+        }
+    std::mt19937_64 rng(seed);
+    for (size_t i = 0; i < random_count; ++i)
+        f.push_back({static_cast<int>(rng() % s.width), static_cast<int>(rng() % s.height)});
+    return f;
 }
 
 size_t total_pairs(const std::vector<TmFrame>& g) {
-  size_t n = 0;
-  for (const auto& f : g) n += f.pairs.size();
-  return n;
+    size_t n = 0;
+    for (const auto& f : g) n += f.pairs.size();
+    return n;
 }
 
 template <class Model>
 void expect_clean(TmBench<Model>& bench) {
-  EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
-  EXPECT_TRUE(bench.pair_monitor().ok()) << bench.pair_monitor().error();
-  EXPECT_EQ(bench.dut().overflow_o, 0);
-  EXPECT_EQ(bench.dut().err_o, 0);
+    EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
+    EXPECT_TRUE(bench.pair_monitor().ok()) << bench.pair_monitor().error();
+    EXPECT_EQ(bench.dut().overflow_o, 0);
+    EXPECT_EQ(bench.dut().err_o, 0);
 }
 
 class TmStall : public ::testing::TestWithParam<StallMode> {};
@@ -103,68 +109,68 @@ class TmStall : public ::testing::TestWithParam<StallMode> {};
 // 640x480 photographs with known motion (translation, rotation, scale), features from the
 // Harris RTL, default build (P = 4, SRAM latency 3).
 TEST_P(TmStall, FullSizeHarrisRtlBitExact) {
-  const StallMode mode = GetParam();
-  const uint64_t seed = seed_from_env(100 + static_cast<uint64_t>(mode));
-  HELIOS_SCOPED_SEED(seed, mode);
-  TmBench<Vtm_core> bench(make_stall(mode, seed), seed, 3);
+    const StallMode mode = GetParam();
+    const uint64_t seed = seed_from_env(100 + static_cast<uint64_t>(mode));
+    HELIOS_SCOPED_SEED(seed, mode);
+    TmBench<Vtm_core> bench(make_stall(mode, seed), seed, 3);
 
-  const cv::Mat a = load("aero1_640x480.png");
-  const cv::Mat b = moved(a, 1.5, 1.0, 4, -3);
-  const cv::Mat c = moved(b, -1.0, 1.02, -6, 2);
-  const std::vector<Beat> fa = harris_rtl_features(a, 4);
-  const std::vector<Beat> fb = harris_rtl_features(b, 4);
-  std::vector<TmFrame> g;
-  g.push_back(tm_match(a, b, positions(fa)));
-  g.push_back(tm_match(b, c, positions(fb)));
-  for (const cv::Mat* m : {&a, &b, &c}) bench.push_image(*m);
-  bench.push_features(fa);
-  bench.push_features(fb);
-  for (const auto& f : g) bench.expect(f);
+    const cv::Mat a = load("aero1_640x480.png");
+    const cv::Mat b = moved(a, 1.5, 1.0, 4, -3);
+    const cv::Mat c = moved(b, -1.0, 1.02, -6, 2);
+    const std::vector<Beat> fa = harris_rtl_features(a, 4);
+    const std::vector<Beat> fb = harris_rtl_features(b, 4);
+    std::vector<TmFrame> g;
+    g.push_back(tm_match(a, b, positions(fa)));
+    g.push_back(tm_match(b, c, positions(fb)));
+    for (const cv::Mat* m : {&a, &b, &c}) bench.push_image(*m);
+    bench.push_features(fa);
+    bench.push_features(fb);
+    for (const auto& f : g) bench.expect(f);
 
-  ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
-  HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
-  expect_clean(bench);
-  EXPECT_GT(total_pairs(g), 300u);
-  EXPECT_EQ(bench.dut().done_pairs_o, g.back().pairs.size());
+    ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
+    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    expect_clean(bench);
+    EXPECT_GT(total_pairs(g), 300u);
+    EXPECT_EQ(bench.dut().done_pairs_o, g.back().pairs.size());
 }
 
 // Small images (smaller than the search area, odd widths, a size change inside a pair),
 // synthetic feature lists on every border and in dense clusters, and search offsets.
 TEST_P(TmStall, SmallImagesSyntheticBitExact) {
-  const StallMode mode = GetParam();
-  const uint64_t seed = seed_from_env(200 + static_cast<uint64_t>(mode));
-  HELIOS_SCOPED_SEED(seed, mode);
-  TmBench<Vtm_core> bench(make_stall(mode, seed), seed, 3);
+    const StallMode mode = GetParam();
+    const uint64_t seed = seed_from_env(200 + static_cast<uint64_t>(mode));
+    HELIOS_SCOPED_SEED(seed, mode);
+    TmBench<Vtm_core> bench(make_stall(mode, seed), seed, 3);
 
-  const cv::Mat crop = load("aero1_crop_61x23.png");
-  const cv::Mat fruits = load("fruits_160x120.png");
-  const std::vector<cv::Mat> img = {
-      crop,
-      moved(crop, 0, 1, 2, -1),
-      moved(fruits, 2.0, 0.98, -3, 5),
-      moved(fruits, 0, 1.03, 7, 0),
-      load("aero1_crop_17x9.png"),
-      noise(17, 9, seed),
-      noise(64, 32, seed + 1),
-      // Flat images: every window has the same SSD, so only the tie-break decides the match.
-      cv::Mat(20, 40, CV_8UC1, cv::Scalar(90)),
-      cv::Mat(20, 40, CV_8UC1, cv::Scalar(90)),
-  };
-  const TmConfig cfg{-5, 3};
-  bench.set_offsets(cfg.search_dx, cfg.search_dy);
-  std::vector<TmFrame> g;
-  for (size_t k = 0; k + 1 < img.size(); ++k) {
-    const std::vector<TmFeature> f = border_and_cluster(img[k].size(), seed + k, 40);
-    g.push_back(tm_match(img[k], img[k + 1], f, cfg));
-    bench.push_features(f);
-  }
-  for (const auto& m : img) bench.push_image(m);
-  for (const auto& f : g) bench.expect(f);
+    const cv::Mat crop = load("aero1_crop_61x23.png");
+    const cv::Mat fruits = load("fruits_160x120.png");
+    const std::vector<cv::Mat> img = {
+        crop,
+        moved(crop, 0, 1, 2, -1),
+        moved(fruits, 2.0, 0.98, -3, 5),
+        moved(fruits, 0, 1.03, 7, 0),
+        load("aero1_crop_17x9.png"),
+        noise(17, 9, seed),
+        noise(64, 32, seed + 1),
+        // Flat images: every window has the same SSD, so only the tie-break decides the match.
+        cv::Mat(20, 40, CV_8UC1, cv::Scalar(90)),
+        cv::Mat(20, 40, CV_8UC1, cv::Scalar(90)),
+    };
+    const TmConfig cfg{-5, 3};
+    bench.set_offsets(cfg.search_dx, cfg.search_dy);
+    std::vector<TmFrame> g;
+    for (size_t k = 0; k + 1 < img.size(); ++k) {
+        const std::vector<TmFeature> f = border_and_cluster(img[k].size(), seed + k, 40);
+        g.push_back(tm_match(img[k], img[k + 1], f, cfg));
+        bench.push_features(f);
+    }
+    for (const auto& m : img) bench.push_image(m);
+    for (const auto& f : g) bench.expect(f);
 
-  ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
-  HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
-  expect_clean(bench);
-  EXPECT_GT(total_pairs(g), 150u);
+    ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
+    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    expect_clean(bench);
+    EXPECT_GT(total_pairs(g), 150u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, TmStall, ::testing::ValuesIn(helios::tb::all_stall_modes()),
@@ -175,34 +181,36 @@ INSTANTIATE_TEST_SUITE_P(Modes, TmStall, ::testing::ValuesIn(helios::tb::all_sta
 class TmP1Stall : public ::testing::TestWithParam<StallMode> {};
 
 TEST_P(TmP1Stall, OnePeLatencyOneBitExact) {
-  const StallMode mode = GetParam();
-  const uint64_t seed = seed_from_env(300 + static_cast<uint64_t>(mode));
-  HELIOS_SCOPED_SEED(seed, mode);
-  TmBench<Vtm_core_p1> bench(make_stall(mode, seed), seed, 1, FeatureRelease::OneFrameAtATime);
+    const StallMode mode = GetParam();
+    const uint64_t seed = seed_from_env(300 + static_cast<uint64_t>(mode));
+    HELIOS_SCOPED_SEED(seed, mode);
+    TmBench<Vtm_core_p1> bench(make_stall(mode, seed), seed, 1, FeatureRelease::OneFrameAtATime);
 
-  const cv::Mat a = load("aero1_640x480.png");
-  const cv::Mat b = moved(a, 0.5, 1.01, -9, 4);
-  std::vector<Beat> fa = harris_rtl_features(a, 4);
-  std::vector<TmFeature> pa = positions(fa);
-  pa.resize(15);
-  const cv::Mat crop = load("aero1_crop_61x23.png");
-  const std::vector<cv::Mat> img = {a, b, crop, moved(crop, 0, 1, -1, 1), noise(8, 8, seed), noise(8, 8, seed + 1)};
-  std::vector<std::vector<TmFeature>> f = {pa, {{3, 3}, {57, 19}, {30, 11}, {4, 15}, {2, 2}, {58, 10}, {31, 12}}};
-  f.push_back({{3, 3}, {10, 10}, {30, 11}, {57, 19}, {58, 19}, {40, 5}, {20, 17}, {0, 0}});
-  f.push_back({{3, 3}, {4, 4}, {1, 1}});
-  f.push_back({{3, 3}, {4, 4}});
-  std::vector<TmFrame> g;
-  for (size_t k = 0; k < f.size(); ++k) {
-    g.push_back(tm_match(img[k], img[k + 1], f[k]));
-    bench.push_features(f[k]);
-  }
-  for (const auto& m : img) bench.push_image(m);
-  for (const auto& fr : g) bench.expect(fr);
+    const cv::Mat a = load("aero1_640x480.png");
+    const cv::Mat b = moved(a, 0.5, 1.01, -9, 4);
+    std::vector<Beat> fa = harris_rtl_features(a, 4);
+    std::vector<TmFeature> pa = positions(fa);
+    pa.resize(15);
+    const cv::Mat crop = load("aero1_crop_61x23.png");
+    const std::vector<cv::Mat> img = {
+        a, b, crop, moved(crop, 0, 1, -1, 1), noise(8, 8, seed), noise(8, 8, seed + 1)};
+    std::vector<std::vector<TmFeature>> f = {
+        pa, {{3, 3}, {57, 19}, {30, 11}, {4, 15}, {2, 2}, {58, 10}, {31, 12}}};
+    f.push_back({{3, 3}, {10, 10}, {30, 11}, {57, 19}, {58, 19}, {40, 5}, {20, 17}, {0, 0}});
+    f.push_back({{3, 3}, {4, 4}, {1, 1}});
+    f.push_back({{3, 3}, {4, 4}});
+    std::vector<TmFrame> g;
+    for (size_t k = 0; k < f.size(); ++k) {
+        g.push_back(tm_match(img[k], img[k + 1], f[k]));
+        bench.push_features(f[k]);
+    }
+    for (const auto& m : img) bench.push_image(m);
+    for (const auto& fr : g) bench.expect(fr);
 
-  ASSERT_TRUE(bench.run(10'000'000)) << "hang: " << bench.summary();
-  HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
-  expect_clean(bench);
-  EXPECT_GT(total_pairs(g), 25u);
+    ASSERT_TRUE(bench.run(10'000'000)) << "hang: " << bench.summary();
+    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    expect_clean(bench);
+    EXPECT_GT(total_pairs(g), 25u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, TmP1Stall, ::testing::ValuesIn(helios::tb::all_stall_modes()),
@@ -211,53 +219,53 @@ INSTANTIATE_TEST_SUITE_P(Modes, TmP1Stall, ::testing::ValuesIn(helios::tb::all_s
 // More features than the FIFO holds: 15 of 40 get in (one entry is kept for the marker), the
 // other 25 are counted, the frame still ends, and the next frame is matched normally.
 TEST(TmRobust, FifoOverflowCountedFrameSurvives) {
-  TmBench<Vtm_core_p1> bench(StallConfig{}, 5, 1, FeatureRelease::Immediately);
-  const cv::Mat crop = load("aero1_crop_61x23.png");
-  const cv::Mat b = moved(crop, 0, 1, 1, 0);
-  std::vector<TmFeature> f;
-  for (int i = 0; i < 40; ++i) f.push_back({5 + i, 8 + i % 8});
-  const std::vector<TmFeature> kept(f.begin(), f.begin() + 15);
-  bench.push_image(crop);
-  bench.push_features(f);
-  bench.expect(tm_match(crop, b, kept));
-  // Everything is in, and the features wait for image 1.
-  ASSERT_TRUE(bench.sim().run_until(
-      [&] { return bench.pixels().idle() && bench.features().idle(); }, 200'000));
-  for (int i = 0; i < 200; ++i) bench.sim().tick();
-  EXPECT_EQ(bench.scoreboard().matched(), 0u);
-  EXPECT_EQ(bench.dut().overflow_o, 1);
-  EXPECT_EQ(bench.dut().overflow_count_o, 25);
-  bench.push_image(b);
-  ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
-  HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
-  EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
-  EXPECT_EQ(bench.dut().overflow_count_o, 25);
-  EXPECT_EQ(bench.dut().err_o, 0);
+    TmBench<Vtm_core_p1> bench(StallConfig{}, 5, 1, FeatureRelease::Immediately);
+    const cv::Mat crop = load("aero1_crop_61x23.png");
+    const cv::Mat b = moved(crop, 0, 1, 1, 0);
+    std::vector<TmFeature> f;
+    for (int i = 0; i < 40; ++i) f.push_back({5 + i, 8 + i % 8});
+    const std::vector<TmFeature> kept(f.begin(), f.begin() + 15);
+    bench.push_image(crop);
+    bench.push_features(f);
+    bench.expect(tm_match(crop, b, kept));
+    // Everything is in, and the features wait for image 1.
+    ASSERT_TRUE(bench.sim().run_until(
+        [&] { return bench.pixels().idle() && bench.features().idle(); }, 200'000));
+    for (int i = 0; i < 200; ++i) bench.sim().tick();
+    EXPECT_EQ(bench.scoreboard().matched(), 0u);
+    EXPECT_EQ(bench.dut().overflow_o, 1);
+    EXPECT_EQ(bench.dut().overflow_count_o, 25);
+    bench.push_image(b);
+    ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
+    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
+    EXPECT_EQ(bench.dut().overflow_count_o, 25);
+    EXPECT_EQ(bench.dut().err_o, 0);
 }
 
 // A garbled pixel stream (pixels before any tuser, a tuser inside a frame) sets sticky error
 // bits but neither hangs the core nor shifts the images; err_clear_i clears them.
 TEST(TmRobust, BadPixelStreamFlaggedNoHang) {
-  TmBench<Vtm_core_p1> bench(StallConfig{}, 6, 1);
-  const cv::Mat a = load("aero1_crop_61x23.png");
-  const cv::Mat b = moved(a, 0, 1, -2, 1);
-  for (int i = 0; i < 50; ++i) bench.push_beat({static_cast<uint64_t>(i), false, false});
-  std::vector<uint64_t> px(a.begin<uint8_t>(), a.end<uint8_t>());
-  for (size_t i = 0; i < px.size(); ++i) bench.push_beat({px[i], false, i == 0 || i == 7});
-  bench.add_image_size(a.size());
-  bench.push_image(b);
-  const std::vector<TmFeature> f = {{10, 10}, {30, 12}, {50, 15}};
-  bench.push_features(f);
-  bench.expect(tm_match(a, b, f));
-  ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
-  HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
-  EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
-  EXPECT_EQ(bench.dut().err_o, 0b0110);
-  bench.dut().err_clear_i = 1;
-  bench.sim().tick();
-  bench.dut().err_clear_i = 0;
-  bench.sim().tick();
-  EXPECT_EQ(bench.dut().err_o, 0);
+    TmBench<Vtm_core_p1> bench(StallConfig{}, 6, 1);
+    const cv::Mat a = load("aero1_crop_61x23.png");
+    const cv::Mat b = moved(a, 0, 1, -2, 1);
+    for (int i = 0; i < 50; ++i) bench.push_beat({static_cast<uint64_t>(i), false, false});
+    std::vector<uint64_t> px(a.begin<uint8_t>(), a.end<uint8_t>());
+    for (size_t i = 0; i < px.size(); ++i) bench.push_beat({px[i], false, i == 0 || i == 7});
+    bench.add_image_size(a.size());
+    bench.push_image(b);
+    const std::vector<TmFeature> f = {{10, 10}, {30, 12}, {50, 15}};
+    bench.push_features(f);
+    bench.expect(tm_match(a, b, f));
+    ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
+    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
+    EXPECT_EQ(bench.dut().err_o, 0b0110);
+    bench.dut().err_clear_i = 1;
+    bench.sim().tick();
+    bench.dut().err_clear_i = 0;
+    bench.sim().tick();
+    EXPECT_EQ(bench.dut().err_o, 0);
 }
 
 // ---- Cycle counts (no stalls, both images already in SRAM, so the figures are the
@@ -266,91 +274,93 @@ TEST(TmRobust, BadPixelStreamFlaggedNoHang) {
 // steady period of the whole array, P times the cycles per feature.
 template <class Model>
 std::vector<uint64_t> group_periods(unsigned latency, size_t p, size_t n, uint64_t* first_latency) {
-  TmBench<Model> bench(StallConfig{}, 9, latency, FeatureRelease::AfterImages);
-  const cv::Mat a = load("aero1_640x480.png");
-  const cv::Mat b = moved(a, 1.0, 1.0, 3, 2);
-  std::vector<TmFeature> f;
-  for (size_t i = 0; i < n; ++i)
-    f.push_back({static_cast<int>(103 + 4 * (i % 100)), static_cast<int>(100 + 8 * (i / 100))});
-  bench.push_image(a);
-  bench.push_image(b);
-  bench.push_features(f);
-  bench.expect(tm_match(a, b, f));
-  EXPECT_TRUE(bench.run(10'000'000)) << bench.summary();
-  EXPECT_TRUE(bench.passed()) << bench.summary();
-  const auto& r = bench.record_cycles();
-  std::vector<uint64_t> d;
-  for (size_t i = p; i < r.size(); ++i) d.push_back(r[i] - r[i - p]);
-  *first_latency = r.at(0) - bench.features().first_cycle();
-  return d;
+    TmBench<Model> bench(StallConfig{}, 9, latency, FeatureRelease::AfterImages);
+    const cv::Mat a = load("aero1_640x480.png");
+    const cv::Mat b = moved(a, 1.0, 1.0, 3, 2);
+    std::vector<TmFeature> f;
+    for (size_t i = 0; i < n; ++i)
+        f.push_back({static_cast<int>(103 + 4 * (i % 100)), static_cast<int>(100 + 8 * (i / 100))});
+    bench.push_image(a);
+    bench.push_image(b);
+    bench.push_features(f);
+    bench.expect(tm_match(a, b, f));
+    EXPECT_TRUE(bench.run(10'000'000)) << bench.summary();
+    EXPECT_TRUE(bench.passed()) << bench.summary();
+    const auto& r = bench.record_cycles();
+    std::vector<uint64_t> d;
+    for (size_t i = p; i < r.size(); ++i) d.push_back(r[i] - r[i - p]);
+    *first_latency = r.at(0) - bench.features().first_cycle();
+    return d;
 }
 
 // After the first round, every group period is the same.
 uint64_t steady(const std::vector<uint64_t>& d, size_t warmup) {
-  const uint64_t v = d.at(warmup);
-  for (size_t i = warmup; i < d.size(); ++i) EXPECT_EQ(d[i], v) << "period " << i;
-  return v;
+    const uint64_t v = d.at(warmup);
+    for (size_t i = warmup; i < d.size(); ++i) EXPECT_EQ(d[i], v) << "period " << i;
+    return v;
 }
 
 TEST(TmCycles, PerFeatureExact) {
-  uint64_t lat1 = 0, lat2 = 0, lat4 = 0, lat8 = 0;
-  const uint64_t g1 = steady(group_periods<Vtm_core_p1>(1, 1, 6, &lat1), 1);
-  const uint64_t g2 = steady(group_periods<Vtm_core_p2>(3, 2, 10, &lat2), 2);
-  const uint64_t g4 = steady(group_periods<Vtm_core>(3, 4, 24, &lat4), 4);
-  const uint64_t g8 = steady(group_periods<Vtm_core_p8>(3, 8, 32, &lat8), 8);
-  std::cout << "[ cycles ] per feature: P=1 (SRAM latency 1) " << g1 << ", P=2 " << g2 / 2.0
-            << ", P=4 " << g4 / 4.0 << ", P=8 " << g8 / 8.0 << "; first result after " << lat1
-            << " / " << lat2 << " / " << lat4 << " / " << lat8 << " cycles\n";
-  // docs/tm.md section 6: a PE is busy 2146 + (latency - 1) cycles per job, the dispatcher
-  // needs 2 + 16 + 512 = 530 SRAM-port cycles per feature; the period of P features is the
-  // larger of the PE time and P x 530.
-  EXPECT_EQ(g1, 2146u);
-  EXPECT_EQ(g2, 2148u);      // 1074 per feature, PE-bound
-  EXPECT_EQ(g4, 2148u);      // 537 per feature, PE-bound by 28 cycles per 4 features
-  EXPECT_EQ(g8, 8u * 530u);  // 530 per feature: one SRAM read every clock
-  EXPECT_EQ(lat1, 2146u);
-  EXPECT_EQ(lat2, 2148u);
-  EXPECT_EQ(lat4, 2148u);
-  EXPECT_EQ(lat8, 2148u);
+    uint64_t lat1 = 0, lat2 = 0, lat4 = 0, lat8 = 0;
+    const uint64_t g1 = steady(group_periods<Vtm_core_p1>(1, 1, 6, &lat1), 1);
+    const uint64_t g2 = steady(group_periods<Vtm_core_p2>(3, 2, 10, &lat2), 2);
+    const uint64_t g4 = steady(group_periods<Vtm_core>(3, 4, 24, &lat4), 4);
+    const uint64_t g8 = steady(group_periods<Vtm_core_p8>(3, 8, 32, &lat8), 8);
+    std::cout << "[ cycles ] per feature: P=1 (SRAM latency 1) " << g1 << ", P=2 " << g2 / 2.0
+              << ", P=4 " << g4 / 4.0 << ", P=8 " << g8 / 8.0 << "; first result after " << lat1
+              << " / " << lat2 << " / " << lat4 << " / " << lat8 << " cycles\n";
+    // docs/tm.md section 6: a PE is busy 2146 + (latency - 1) cycles per job, the dispatcher
+    // needs 2 + 16 + 512 = 530 SRAM-port cycles per feature; the period of P features is the
+    // larger of the PE time and P x 530.
+    EXPECT_EQ(g1, 2146u);
+    EXPECT_EQ(g2, 2148u);      // 1074 per feature, PE-bound
+    EXPECT_EQ(g4, 2148u);      // 537 per feature, PE-bound by 28 cycles per 4 features
+    EXPECT_EQ(g8, 8u * 530u);  // 530 per feature: one SRAM read every clock
+    EXPECT_EQ(lat1, 2146u);
+    EXPECT_EQ(lat2, 2148u);
+    EXPECT_EQ(lat4, 2148u);
+    EXPECT_EQ(lat8, 2148u);
 }
 
 // The SRAM model itself: data returns exactly `latency` edges after the read, and each
 // protocol violation is reported (tests rely on it staying silent only when all is well).
 struct FakeSramPort {
-  uint8_t sram_rd_o = 0, sram_wr_o = 0;
-  uint32_t sram_addr_o = 0, sram_wdata_o = 0, sram_rdata_i = 0;
+    uint8_t sram_rd_o = 0, sram_wr_o = 0;
+    uint32_t sram_addr_o = 0, sram_wdata_o = 0, sram_rdata_i = 0;
 };
 
 TEST(TmSramModel, LatencyAndProtocolChecks) {
-  for (unsigned lat : {1u, 3u}) {
-    FakeSramPort port;
-    helios::tb::SramModel<FakeSramPort> sram(port, lat, 64);
-    port.sram_wr_o = 1, port.sram_addr_o = 5, port.sram_wdata_o = 0xCAFE;
-    sram.sample(10);
-    port.sram_wr_o = 0, port.sram_rd_o = 1;
-    sram.sample(11);  // read at edge 11: data for edge 11 + lat
-    port.sram_rd_o = 0;
-    for (uint64_t c = 12; c <= 11 + lat; ++c) {
-      sram.drive(c);
-      if (c == 11 + lat) EXPECT_EQ(port.sram_rdata_i, 0xCAFEu) << "latency " << lat;
-      else EXPECT_NE(port.sram_rdata_i, 0xCAFEu);
-      sram.sample(c);
+    for (unsigned lat : {1u, 3u}) {
+        FakeSramPort port;
+        helios::tb::SramModel<FakeSramPort> sram(port, lat, 64);
+        port.sram_wr_o = 1, port.sram_addr_o = 5, port.sram_wdata_o = 0xCAFE;
+        sram.sample(10);
+        port.sram_wr_o = 0, port.sram_rd_o = 1;
+        sram.sample(11);  // read at edge 11: data for edge 11 + lat
+        port.sram_rd_o = 0;
+        for (uint64_t c = 12; c <= 11 + lat; ++c) {
+            sram.drive(c);
+            if (c == 11 + lat)
+                EXPECT_EQ(port.sram_rdata_i, 0xCAFEu) << "latency " << lat;
+            else
+                EXPECT_NE(port.sram_rdata_i, 0xCAFEu);
+            sram.sample(c);
+        }
+        EXPECT_TRUE(sram.ok()) << sram.error();
+        EXPECT_EQ(sram.reads(), 1u);
+        EXPECT_EQ(sram.writes(), 1u);
     }
-    EXPECT_TRUE(sram.ok()) << sram.error();
-    EXPECT_EQ(sram.reads(), 1u);
-    EXPECT_EQ(sram.writes(), 1u);
-  }
-  const auto violation = [](uint8_t rd, uint8_t wr, uint32_t addr) {
-    FakeSramPort port;
-    helios::tb::SramModel<FakeSramPort> sram(port, 3, 64);
-    port.sram_rd_o = rd, port.sram_wr_o = wr, port.sram_addr_o = addr;
-    sram.sample(1);
-    return sram.error();
-  };
-  EXPECT_NE(violation(1, 1, 5).find("same cycle"), std::string::npos);
-  EXPECT_NE(violation(1, 0, 6).find("never written"), std::string::npos);
-  EXPECT_NE(violation(0, 1, 64).find("beyond"), std::string::npos);
-  EXPECT_EQ(violation(0, 1, 63), "");
+    const auto violation = [](uint8_t rd, uint8_t wr, uint32_t addr) {
+        FakeSramPort port;
+        helios::tb::SramModel<FakeSramPort> sram(port, 3, 64);
+        port.sram_rd_o = rd, port.sram_wr_o = wr, port.sram_addr_o = addr;
+        sram.sample(1);
+        return sram.error();
+    };
+    EXPECT_NE(violation(1, 1, 5).find("same cycle"), std::string::npos);
+    EXPECT_NE(violation(1, 0, 6).find("never written"), std::string::npos);
+    EXPECT_NE(violation(0, 1, 64).find("beyond"), std::string::npos);
+    EXPECT_EQ(violation(0, 1, 63), "");
 }
 
 }  // namespace

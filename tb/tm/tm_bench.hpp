@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated tm_core: image and feature sources, the SRAM model, the pair sink and its golden predictions.
+// Test bench around a verilated tm_core: image and feature sources, the SRAM model, the pair sink
+// and its golden predictions.
 #pragma once
 
 #include <algorithm>
@@ -24,9 +25,9 @@ namespace helios::tb {
 
 // When a feature frame's words are handed to the feature source.
 enum class FeatureRelease {
-    Immediately,   // all at once from cycle 0: the FIFO must hold them while images arrive
-    WithSearch,    // frame k once image k+1 has started (as Harris would deliver them)
-    AfterImages,   // once every queued image is in SRAM: matching alone, for cycle counts
+    Immediately,      // all at once from cycle 0: the FIFO must hold them while images arrive
+    WithSearch,       // frame k once image k+1 has started (as Harris would deliver them)
+    AfterImages,      // once every queued image is in SRAM: matching alone, for cycle counts
     OneFrameAtATime,  // as WithSearch, and only after frame k-1's marker left (small FIFOs)
 };
 
@@ -34,8 +35,9 @@ enum class FeatureRelease {
 inline std::vector<Beat> feature_beats(const std::vector<golden::TmFeature>& f) {
     std::vector<Beat> b;
     for (const auto& p : f)
-        b.push_back({(uint64_t{1} << 19) | (static_cast<uint64_t>(p.x) << 9) | static_cast<uint64_t>(p.y),
-                     false, b.empty()});
+        b.push_back(
+            {(uint64_t{1} << 19) | (static_cast<uint64_t>(p.x) << 9) | static_cast<uint64_t>(p.y),
+             false, b.empty()});
     b.push_back({f.size() & 0x7FFFF, true, f.empty()});
     return b;
 }
@@ -67,9 +69,12 @@ public:
 private:
     bool may_release(size_t k) const {
         switch (release_) {
-            case FeatureRelease::Immediately: return true;
-            case FeatureRelease::WithSearch: return pix_.user_cycles().size() >= k + 2;
-            case FeatureRelease::AfterImages: return pix_.idle();
+            case FeatureRelease::Immediately:
+                return true;
+            case FeatureRelease::WithSearch:
+                return pix_.user_cycles().size() >= k + 2;
+            case FeatureRelease::AfterImages:
+                return pix_.idle();
             case FeatureRelease::OneFrameAtATime:
                 return pix_.user_cycles().size() >= k + 2 && markers_.size() >= k;
         }
@@ -107,8 +112,10 @@ public:
         d.err_clear_i = 0;
         pairs_.on_beat = [this](const Beat& b, uint64_t c) {
             sb_.check(b, c);
-            if (b.last) marker_cycles_.push_back(c);
-            else if (beat_in_record_ == 0) record_cycles_.push_back(c);
+            if (b.last)
+                marker_cycles_.push_back(c);
+            else if (beat_in_record_ == 0)
+                record_cycles_.push_back(c);
             beat_in_record_ = b.last ? 0 : (beat_in_record_ + 1) % 3;
         };
         sim_.add(pix_);
@@ -149,7 +156,7 @@ public:
     void expect(const golden::TmFrame& g) {
         bool first = true;
         for (const auto& p : g.pairs) {
-            const auto w = golden::tm_pack(p);
+            const auto w = formats::tm::pack(p);
             for (int k = 0; k < 3; ++k) {
                 sb_.expect({w[k], false, first && k == 0, p.x, p.y});
             }

@@ -14,7 +14,9 @@ namespace {
 
 // round(n / i) for i >= 1; docs/color.md 1.2 shows no entry is an exact half, so rounding
 // half up here equals OpenCV's round-to-nearest on doubles.
-constexpr int round_div(int n, int i) { return (2 * n + i) / (2 * i); }
+constexpr int round_div(int n, int i) {
+    return (2 * n + i) / (2 * i);
+}
 
 constexpr std::array<int, 256> make_table(int numerator) {
     std::array<int, 256> t{};
@@ -29,14 +31,19 @@ static_assert(kSdiv[1] == 1044480 && kSdiv[255] == 4096);
 static_assert(kHdiv[1] == 122880 && kHdiv[255] == 482);
 
 int table_at(const std::array<int, 256>& t, int i, const char* what) {
-    if (i < 0 || i > 255) throw std::out_of_range(std::string("helios::golden::") + what + ": " + std::to_string(i));
+    if (i < 0 || i > 255)
+        throw std::out_of_range(std::string("helios::golden::") + what + ": " + std::to_string(i));
     return t[static_cast<size_t>(i)];
 }
 
 }  // namespace
 
-int hsv_sdiv(int i) { return table_at(kSdiv, i, "hsv_sdiv"); }
-int hsv_hdiv(int i) { return table_at(kHdiv, i, "hsv_hdiv"); }
+int hsv_sdiv(int i) {
+    return table_at(kSdiv, i, "hsv_sdiv");
+}
+int hsv_hdiv(int i) {
+    return table_at(kHdiv, i, "hsv_hdiv");
+}
 
 Hsv rgb888_to_hsv(uint8_t r8, uint8_t g8, uint8_t b8) {
     const int r = r8, g = g8, b = b8;
@@ -63,14 +70,17 @@ Hsv rgb565_to_hsv(uint16_t rgb565) {
 }
 
 cv::Mat rgb565_to_hsv(const std::vector<uint16_t>& rgb565, int width, int height) {
-    if (width <= 0 || height <= 0 || rgb565.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
-        throw std::invalid_argument("helios::golden::rgb565_to_hsv: " + std::to_string(rgb565.size()) +
-                                    " words for a " + std::to_string(width) + "x" + std::to_string(height) + " image");
+    if (width <= 0 || height <= 0 ||
+        rgb565.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
+        throw std::invalid_argument(
+            "helios::golden::rgb565_to_hsv: " + std::to_string(rgb565.size()) + " words for a " +
+            std::to_string(width) + "x" + std::to_string(height) + " image");
     cv::Mat out(height, width, CV_8UC3);
     for (int y = 0; y < height; ++y) {
         auto* row = out.ptr<cv::Vec3b>(y);
         for (int x = 0; x < width; ++x) {
-            const Hsv p = rgb565_to_hsv(rgb565[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)]);
+            const Hsv p = rgb565_to_hsv(rgb565[static_cast<size_t>(y) * static_cast<size_t>(width) +
+                                               static_cast<size_t>(x)]);
             row[x] = cv::Vec3b(p.h, p.s, p.v);
         }
     }

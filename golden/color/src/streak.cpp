@@ -7,31 +7,25 @@
 
 namespace helios::golden {
 
-uint32_t streak_word(const Streak& s) {
-    return (static_cast<uint32_t>(s.colour & 7) << 29) | (static_cast<uint32_t>(s.y & 0x1ff) << 20) |
-           (static_cast<uint32_t>(s.x_start & 0x3ff) << 10) | static_cast<uint32_t>(s.x_end & 0x3ff);
-}
-
-uint32_t frame_end_word(uint32_t count, bool dropped) {
-    return (dropped ? 0x80000000u : 0u) | (count & 0xffffffu);
-}
-
-std::vector<Streak> find_streaks(const std::vector<uint8_t>& labels, int width, int height, int colours) {
-    if (width < 1 || height < 1 || colours < 1 || colours > 8 ||
+std::vector<Streak> find_streaks(const std::vector<uint8_t>& labels, int width, int height,
+                                 int colors) {
+    if (width < 1 || height < 1 || colors < 1 || colors > 8 ||
         labels.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
-        throw std::invalid_argument("helios::golden::find_streaks: bad geometry or colour count");
+        throw std::invalid_argument("helios::golden::find_streaks: bad geometry or color count");
     std::vector<Streak> out;
     for (int y = 0; y < height; ++y) {
         const uint8_t* row = labels.data() + static_cast<size_t>(y) * static_cast<size_t>(width);
         // Scan each pixel; a run is reported at the pixel that ends it (the zero after it, or
-        // its own last pixel at the row end), colours in increasing order within one pixel.
+        // its own last pixel at the row end), colors in increasing order within one pixel.
         for (int x = 0; x < width; ++x) {
-            for (int c = 0; c < colours; ++c) {
+            for (int c = 0; c < colors; ++c) {
                 const bool on = (row[x] >> c) & 1;
                 const bool prev = x > 0 && ((row[x - 1] >> c) & 1);
                 int x_end = -1;
-                if (prev && !on) x_end = x - 1;
-                else if (on && x == width - 1) x_end = x;
+                if (prev && !on)
+                    x_end = x - 1;
+                else if (on && x == width - 1)
+                    x_end = x;
                 if (x_end < 0) continue;
                 int x_start = x_end;
                 while (x_start > 0 && ((row[x_start - 1] >> c) & 1)) --x_start;
@@ -42,10 +36,14 @@ std::vector<Streak> find_streaks(const std::vector<uint8_t>& labels, int width, 
     return out;
 }
 
-StreakFinderModel::StreakFinderModel(int colours, int max_width, int max_height)
-    : colours_(colours), max_w_(max_width), max_h_(max_height),
-      open_(static_cast<size_t>(colours), false), x_start_(static_cast<size_t>(colours), 0) {
-    if (colours < 1 || colours > 8 || max_width < 2 || max_width > 1024 || max_height < 1 || max_height > 512)
+StreakFinderModel::StreakFinderModel(int colors, int max_width, int max_height)
+    : colors_(colors),
+      max_w_(max_width),
+      max_h_(max_height),
+      open_(static_cast<size_t>(colors), false),
+      x_start_(static_cast<size_t>(colors), 0) {
+    if (colors < 1 || colors > 8 || max_width < 2 || max_width > 1024 || max_height < 1 ||
+        max_height > 512)
         throw std::invalid_argument("helios::golden::StreakFinderModel: bad parameters");
 }
 
@@ -54,7 +52,7 @@ void StreakFinderModel::beat(uint8_t label, bool last, bool user, int width, int
         if (in_frame_) {
             // Cut short: close what is open at the previous pixel, then the frame's end.
             err_ |= 1u;
-            for (int c = 0; c < colours_; ++c)
+            for (int c = 0; c < colors_; ++c)
                 if (open_[static_cast<size_t>(c)]) emit_record(c, x_ - 1);
             end_frame();
         }
@@ -75,13 +73,13 @@ void StreakFinderModel::start_frame(int width, int height) {
     y_ = 0;
     count_ = 0;
     in_frame_ = true;
-    for (int c = 0; c < colours_; ++c) open_[static_cast<size_t>(c)] = false;
+    for (int c = 0; c < colors_; ++c) open_[static_cast<size_t>(c)] = false;
 }
 
 void StreakFinderModel::pixel(uint8_t label, bool last) {
     const bool eol = x_ == w_ - 1;
     if (last != eol) err_ |= 2u;
-    for (int c = 0; c < colours_; ++c) {
+    for (int c = 0; c < colors_; ++c) {
         const size_t i = static_cast<size_t>(c);
         const bool on = (label >> c) & 1;
         if (open_[i] && !on) {
@@ -102,16 +100,18 @@ void StreakFinderModel::pixel(uint8_t label, bool last) {
     }
 }
 
-void StreakFinderModel::emit_record(int colour, int x_end) {
-    const size_t i = static_cast<size_t>(colour);
-    out_.push_back(StreakOut{streak_word(Streak{colour, y_, x_start_[i], x_end}), false, first_word_});
+void StreakFinderModel::emit_record(int color, int x_end) {
+    const size_t i = static_cast<size_t>(color);
+    out_.push_back(
+        StreakOut{helios::formats::color::pack_streak(Streak{color, y_, x_start_[i], x_end}), false,
+                  first_word_});
     first_word_ = false;
     open_[i] = false;
     ++count_;
 }
 
 void StreakFinderModel::end_frame() {
-    out_.push_back(StreakOut{frame_end_word(count_, false), true, first_word_});
+    out_.push_back(StreakOut{helios::formats::color::frame_end(count_, false), true, first_word_});
     first_word_ = true;
     in_frame_ = false;
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The HSV golden model against docs/color.md's examples and against OpenCV's cv::cvtColor(COLOR_RGB2HSV).
+// The HSV golden model against docs/color.md's examples and against OpenCV's
+// cv::cvtColor(COLOR_RGB2HSV).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -50,29 +51,30 @@ TEST(GoldenHsv, DocumentedExamples) {
     EXPECT_EQ(helios::golden::rgb565_to_hsv(0x07E0), (Hsv{60, 255, 255}));
     EXPECT_EQ(helios::golden::rgb565_to_hsv(0x001F), (Hsv{120, 255, 255}));
     EXPECT_EQ(helios::golden::rgb565_to_hsv(0x07FF), (Hsv{90, 255, 255}));
-    EXPECT_EQ(helios::golden::hsv_word(Hsv{1, 2, 3}), 0x030201u);
+    EXPECT_EQ(helios::formats::color::pack_hsv(Hsv{1, 2, 3}), 0x030201u);
 }
 
-TEST(GoldenHsv, EveryRgb565ColourEqualsOpenCv) {
+TEST(GoldenHsv, EveryRgb565ColorEqualsOpenCv) {
     std::vector<uint16_t> all(65536);
     for (uint32_t i = 0; i < all.size(); ++i) all[i] = static_cast<uint16_t>(i);
     const cv::Mat rgb = helios::golden::rgb565_to_rgb888(all, 256, 256);
     const cv::Mat hsv = helios::golden::rgb565_to_hsv(all, 256, 256);
-    EXPECT_EQ(differing_pixels(hsv, rgb), 0) << "of 65536 RGB565 colours";
+    EXPECT_EQ(differing_pixels(hsv, rgb), 0) << "of 65536 RGB565 colors";
 }
 
-TEST(GoldenHsv, EveryRgb888ColourEqualsOpenCv) {
+TEST(GoldenHsv, EveryRgb888ColorEqualsOpenCv) {
     // The arithmetic of section 1.3 alone, on all 2^24 inputs (a 4096x4096 image).
     cv::Mat rgb(4096, 4096, CV_8UC3), hsv(4096, 4096, CV_8UC3);
     for (int y = 0; y < 4096; ++y)
         for (int x = 0; x < 4096; ++x) {
             const uint32_t i = static_cast<uint32_t>(y) * 4096u + static_cast<uint32_t>(x);
-            const cv::Vec3b p(static_cast<uint8_t>(i >> 16), static_cast<uint8_t>(i >> 8), static_cast<uint8_t>(i));
+            const cv::Vec3b p(static_cast<uint8_t>(i >> 16), static_cast<uint8_t>(i >> 8),
+                              static_cast<uint8_t>(i));
             rgb.at<cv::Vec3b>(y, x) = p;
             const Hsv q = helios::golden::rgb888_to_hsv(p[0], p[1], p[2]);
             hsv.at<cv::Vec3b>(y, x) = cv::Vec3b(q.h, q.s, q.v);
         }
-    EXPECT_EQ(differing_pixels(hsv, rgb), 0) << "of 16777216 RGB888 colours";
+    EXPECT_EQ(differing_pixels(hsv, rgb), 0) << "of 16777216 RGB888 colors";
 }
 
 class GoldenHsvImage : public ::testing::TestWithParam<std::string> {};
@@ -84,12 +86,14 @@ TEST_P(GoldenHsvImage, EqualsOpenCvOnEveryPixel) {
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
     const std::vector<uint16_t> rgb565 = helios::golden::rgb888_to_rgb565(rgb);
     const cv::Mat expanded = helios::golden::rgb565_to_rgb888(rgb565, rgb.cols, rgb.rows);
-    EXPECT_EQ(differing_pixels(helios::golden::rgb565_to_hsv(rgb565, rgb.cols, rgb.rows), expanded), 0);
+    EXPECT_EQ(differing_pixels(helios::golden::rgb565_to_hsv(rgb565, rgb.cols, rgb.rows), expanded),
+              0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vectors, GoldenHsvImage,
-                         ::testing::Values("aero1_640x480.png", "aero3_640x480.png", "aero1_crop_61x23.png",
-                                           "aero1_crop_17x9.png", "fruits_160x120.png"),
+                         ::testing::Values("aero1_640x480.png", "aero3_640x480.png",
+                                           "aero1_crop_61x23.png", "aero1_crop_17x9.png",
+                                           "fruits_160x120.png"),
                          [](const auto& info) {
                              std::string n = info.param.substr(0, info.param.find('.'));
                              for (char& c : n)

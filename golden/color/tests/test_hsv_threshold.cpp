@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The threshold golden model against cv::inRange on the same bounds (wrapping hue as two ranges ORed).
+// The threshold golden model against cv::inRange on the same bounds (wrapping hue as two ranges
+// ORed).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,13 +35,13 @@ cv::Mat in_range(const cv::Mat& hsv, const HsvBounds& b) {
 // Settings of every kind: the thesis's red (wrapping) and cyan, narrow, empty, full, disabled.
 std::vector<HsvBounds> test_bounds() {
     return {
-        {170, 10, 100, 255, 60, 255, true},   // red, wraps through 0
-        {80, 100, 80, 255, 60, 255, true},    // cyan
-        {0, 179, 0, 255, 0, 255, true},       // everything
-        {30, 30, 0, 255, 0, 255, true},       // one hue
-        {20, 40, 200, 100, 0, 255, true},     // empty (s_lo > s_hi)
-        {0, 179, 0, 255, 0, 255, false},      // disabled
-        {179, 0, 1, 254, 1, 254, true},       // wraps, just 179 and 0
+        {170, 10, 100, 255, 60, 255, true},  // red, wraps through 0
+        {80, 100, 80, 255, 60, 255, true},   // cyan
+        {0, 179, 0, 255, 0, 255, true},      // everything
+        {30, 30, 0, 255, 0, 255, true},      // one hue
+        {20, 40, 200, 100, 0, 255, true},    // empty (s_lo > s_hi)
+        {0, 179, 0, 255, 0, 255, false},     // disabled
+        {179, 0, 1, 254, 1, 254, true},      // wraps, just 179 and 0
         {100, 140, 50, 150, 20, 200, true},
     };
 }
@@ -53,10 +54,13 @@ void expect_matches_in_range(const cv::Mat& hsv) {
         int diff = 0;
         for (int y = 0; y < hsv.rows; ++y)
             for (int x = 0; x < hsv.cols; ++x) {
-                const bool g = (labels[static_cast<size_t>(y) * static_cast<size_t>(hsv.cols) + static_cast<size_t>(x)] >> c) & 1;
+                const bool g = (labels[static_cast<size_t>(y) * static_cast<size_t>(hsv.cols) +
+                                       static_cast<size_t>(x)] >>
+                                c) &
+                               1;
                 diff += g != (ref.at<uint8_t>(y, x) != 0);
             }
-        EXPECT_EQ(diff, 0) << "colour " << c;
+        EXPECT_EQ(diff, 0) << "color " << c;
     }
 }
 
@@ -70,11 +74,13 @@ TEST(GoldenThreshold, EveryHsvTripleEqualsInRange) {
 }
 
 TEST(GoldenThreshold, PhotographEqualsInRange) {
-    cv::Mat bgr = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png", cv::IMREAD_COLOR);
+    cv::Mat bgr =
+        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png", cv::IMREAD_COLOR);
     ASSERT_FALSE(bgr.empty());
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    expect_matches_in_range(helios::golden::rgb565_to_hsv(helios::golden::rgb888_to_rgb565(rgb), rgb.cols, rgb.rows));
+    expect_matches_in_range(
+        helios::golden::rgb565_to_hsv(helios::golden::rgb888_to_rgb565(rgb), rgb.cols, rgb.rows));
 }
 
 TEST(GoldenThreshold, WrapIsOneSetting) {

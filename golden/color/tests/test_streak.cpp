@@ -15,50 +15,52 @@ using helios::golden::StreakFinderModel;
 using helios::golden::StreakOut;
 
 TEST(GoldenStreak, HandWorkedRow) {
-    // Colour 0: 1 1 0 1 0 0 1 1 ; colour 1: 0 1 1 1 1 1 1 1
+    // Color 0: 1 1 0 1 0 0 1 1 ; color 1: 0 1 1 1 1 1 1 1
     const std::vector<uint8_t> row{1, 3, 2, 3, 2, 2, 3, 3};
     const std::vector<Streak> s = helios::golden::find_streaks(row, 8, 1, 2);
     const std::vector<Streak> want{{0, 0, 0, 1}, {0, 0, 3, 3}, {0, 0, 6, 7}, {1, 0, 1, 7}};
     EXPECT_EQ(s, want);
 }
 
-TEST(GoldenStreak, OrderIsByEndingPixelThenColour) {
-    // Colour 1's run ends at the zero at x=2, colour 0's at the zero at x=3.
+TEST(GoldenStreak, OrderIsByEndingPixelThenColor) {
+    // Color 1's run ends at the zero at x=2, color 0's at the zero at x=3.
     const std::vector<uint8_t> row{3, 3, 1, 0, 0};
     const std::vector<Streak> want{{1, 0, 0, 1}, {0, 0, 0, 2}};
     EXPECT_EQ(helios::golden::find_streaks(row, 5, 1, 2), want);
 }
 
 TEST(GoldenStreak, WordLayout) {
-    EXPECT_EQ(helios::golden::streak_word({5, 300, 513, 1023}), (5u << 29) | (300u << 20) | (513u << 10) | 1023u);
-    EXPECT_EQ(helios::golden::frame_end_word(12345, true), 0x80000000u | 12345u);
+    EXPECT_EQ(helios::formats::color::pack_streak({5, 300, 513, 1023}),
+              (5u << 29) | (300u << 20) | (513u << 10) | 1023u);
+    EXPECT_EQ(helios::formats::color::frame_end(12345, true), 0x80000000u | 12345u);
 }
 
 TEST(GoldenStreak, StreaksRebuildTheMask) {
     std::mt19937_64 rng(7);
-    const int w = 37, h = 11, colours = 8;
+    const int w = 37, h = 11, colors = 8;
     std::vector<uint8_t> labels(static_cast<size_t>(w * h));
     for (auto& l : labels) l = static_cast<uint8_t>(rng() & rng());
     std::vector<uint8_t> rebuilt(labels.size(), 0);
-    for (const Streak& s : helios::golden::find_streaks(labels, w, h, colours)) {
+    for (const Streak& s : helios::golden::find_streaks(labels, w, h, colors)) {
         ASSERT_LE(s.x_start, s.x_end);
         for (int x = s.x_start; x <= s.x_end; ++x) {
             uint8_t& p = rebuilt[static_cast<size_t>(s.y * w + x)];
-            ASSERT_FALSE((p >> s.colour) & 1) << "overlapping streaks";
-            p = static_cast<uint8_t>(p | (1u << s.colour));
+            ASSERT_FALSE((p >> s.color) & 1) << "overlapping streaks";
+            p = static_cast<uint8_t>(p | (1u << s.color));
         }
-        // Maximal: the pixels either side are not of the colour.
+        // Maximal: the pixels either side are not of the color.
         if (s.x_start > 0) {
-            EXPECT_FALSE((labels[static_cast<size_t>(s.y * w + s.x_start - 1)] >> s.colour) & 1);
+            EXPECT_FALSE((labels[static_cast<size_t>(s.y * w + s.x_start - 1)] >> s.color) & 1);
         }
         if (s.x_end < w - 1) {
-            EXPECT_FALSE((labels[static_cast<size_t>(s.y * w + s.x_end + 1)] >> s.colour) & 1);
+            EXPECT_FALSE((labels[static_cast<size_t>(s.y * w + s.x_end + 1)] >> s.color) & 1);
         }
     }
     EXPECT_EQ(rebuilt, labels);
 }
 
-std::vector<StreakOut> run_frame(StreakFinderModel& m, const std::vector<uint8_t>& labels, int w, int h) {
+std::vector<StreakOut> run_frame(StreakFinderModel& m, const std::vector<uint8_t>& labels, int w,
+                                 int h) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             m.beat(labels[static_cast<size_t>(y * w + x)], x == w - 1, x == 0 && y == 0, w, h);
@@ -74,7 +76,8 @@ TEST(GoldenStreak, StreamModelOfACleanFrame) {
     const std::vector<StreakOut> out = run_frame(m, labels, w, h);
     const std::vector<Streak> s = helios::golden::find_streaks(labels, w, h, 2);
     ASSERT_EQ(out.size(), s.size() + 1);
-    for (size_t i = 0; i < s.size(); ++i) EXPECT_EQ(out[i], (StreakOut{helios::golden::streak_word(s[i]), false, i == 0}));
+    for (size_t i = 0; i < s.size(); ++i)
+        EXPECT_EQ(out[i], (StreakOut{helios::formats::color::pack_streak(s[i]), false, i == 0}));
     EXPECT_EQ(out.back(), (StreakOut{static_cast<uint32_t>(s.size()), true, false}));
     EXPECT_EQ(m.frame_err(), 0u);
     EXPECT_FALSE(m.in_frame());
@@ -93,8 +96,9 @@ TEST(GoldenStreak, CutFrameClosesRunsAndEnds) {
     m.beat(1, false, false, 8, 4);  // (1,0) opens a run
     m.beat(1, false, false, 8, 4);  // (2,0)
     m.beat(1, false, true, 8, 4);   // tuser: cut; this is (0,0) of the next frame
-    const std::vector<StreakOut> want{{helios::golden::streak_word({0, 0, 1, 2}), false, true},
-                                      {helios::golden::frame_end_word(1, false), true, false}};
+    const std::vector<StreakOut> want{
+        {helios::formats::color::pack_streak({0, 0, 1, 2}), false, true},
+        {helios::formats::color::frame_end(1, false), true, false}};
     EXPECT_EQ(m.out(), want);
     EXPECT_EQ(m.frame_err(), 1u);
     EXPECT_TRUE(m.in_frame());
@@ -105,7 +109,7 @@ TEST(GoldenStreak, ErrorsOutsideFrameTlastAndSize) {
     m.beat(1, false, false, 8, 4);  // outside a frame: ignored
     EXPECT_EQ(m.frame_err(), 4u);
     EXPECT_TRUE(m.out().empty());
-    m.beat(1, true, true, 8, 4);    // tlast on x = 0 of a width-8 frame
+    m.beat(1, true, true, 8, 4);  // tlast on x = 0 of a width-8 frame
     EXPECT_EQ(m.frame_err(), 6u);
     StreakFinderModel big(1, 16, 8);
     big.beat(0, false, true, 17, 4);  // too wide: uses 16 x 8

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Golden template matcher: hand-checked geometry and packing, known motion, and the argmin against cv::matchTemplate.
+// Golden template matcher: hand-checked geometry and packing, known motion, and the argmin against
+// cv::matchTemplate.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -17,160 +18,159 @@ namespace {
 using namespace helios::golden;
 
 cv::Mat load(const std::string& name) {
-  cv::Mat m = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/" + name, cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw std::runtime_error("cannot read " + name);
-  return m;
+    cv::Mat m = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/" + name, cv::IMREAD_GRAYSCALE);
+    if (m.empty()) throw std::runtime_error("cannot read " + name);
+    return m;
 }
 
 cv::Mat noise(int w, int h, uint64_t seed) {
-  cv::Mat m(h, w, CV_8UC1);
-  std::mt19937_64 rng(seed);
-  for (auto it = m.begin<uint8_t>(); it != m.end<uint8_t>(); ++it) *it = static_cast<uint8_t>(rng());
-  return m;
+    cv::Mat m(h, w, CV_8UC1);
+    std::mt19937_64 rng(seed);
+    for (auto it = m.begin<uint8_t>(); it != m.end<uint8_t>(); ++it)
+        *it = static_cast<uint8_t>(rng());
+    return m;
 }
 
 cv::Mat shift(const cv::Mat& m, int dx, int dy) {
-  cv::Mat out;
-  const cv::Mat t = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
-  cv::warpAffine(m, out, t, m.size(), cv::INTER_NEAREST, cv::BORDER_REFLECT);
-  return out;
+    cv::Mat out;
+    const cv::Mat t = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
+    cv::warpAffine(m, out, t, m.size(), cv::INTER_NEAREST, cv::BORDER_REFLECT);
+    return out;
 }
 
 std::vector<TmFeature> harris_features(const cv::Mat& img, uint16_t threshold) {
-  const HarrisFrame h = harris(img, {img.cols, img.rows, threshold, true});
-  std::vector<TmFeature> f;
-  for (uint32_t w : h.features) {
-    const Feature d = unpack(w);
-    f.push_back({d.x, d.y});
-  }
-  return f;
+    const HarrisFrame h = harris(img, {img.cols, img.rows, threshold, true});
+    std::vector<TmFeature> f;
+    for (uint32_t w : h.features) {
+        const helios::formats::Feature d = helios::formats::harris::unpack(w);
+        f.push_back({d.x, d.y});
+    }
+    return f;
 }
 
 TEST(TmGolden, AreaGeometryByHand) {
-  // x = 100 (mod 4 = 0): sx0 = floor4(69) = 68, zero motion at u = 97 - 68 = 29.
-  const TmArea a = tm_area({100, 50}, {}, {640, 480}, {640, 480});
-  EXPECT_EQ(a.sx0, 68);
-  EXPECT_EQ(a.sy0, 35);
-  EXPECT_EQ(a.u_lo, 0);
-  EXPECT_EQ(a.u_hi, 56);
-  EXPECT_EQ(a.v_lo, 0);
-  EXPECT_EQ(a.v_hi, 24);
-  EXPECT_TRUE(a.matchable());
-  // Near the top-left corner the windows are clamped, the area stays.
-  const TmArea c = tm_area({3, 3}, {}, {640, 480}, {640, 480});
-  EXPECT_EQ(c.sx0, -28);
-  EXPECT_EQ(c.sy0, -12);
-  EXPECT_EQ(c.u_lo, 28);
-  EXPECT_EQ(c.v_lo, 12);
-  EXPECT_TRUE(c.matchable());
-  EXPECT_FALSE(tm_area({2, 10}, {}, {640, 480}, {640, 480}).template_ok);
-  EXPECT_FALSE(tm_area({636, 10}, {}, {640, 480}, {640, 480}).template_ok);
-  EXPECT_TRUE(tm_area({635, 475}, {}, {640, 480}, {640, 480}).template_ok);
-  // Offsets move the centre; far enough out, no window is left.
-  const TmArea o = tm_area({100, 50}, {-5, 7}, {640, 480}, {640, 480});
-  EXPECT_EQ(o.sx0, 64);
-  EXPECT_EQ(o.sy0, 42);
-  EXPECT_FALSE(tm_area({100, 50}, {700, 0}, {640, 480}, {640, 480}).matchable());
+    // x = 100 (mod 4 = 0): sx0 = floor4(69) = 68, zero motion at u = 97 - 68 = 29.
+    const TmArea a = tm_area({100, 50}, {}, {640, 480}, {640, 480});
+    EXPECT_EQ(a.sx0, 68);
+    EXPECT_EQ(a.sy0, 35);
+    EXPECT_EQ(a.u_lo, 0);
+    EXPECT_EQ(a.u_hi, 56);
+    EXPECT_EQ(a.v_lo, 0);
+    EXPECT_EQ(a.v_hi, 24);
+    EXPECT_TRUE(a.matchable());
+    // Near the top-left corner the windows are clamped, the area stays.
+    const TmArea c = tm_area({3, 3}, {}, {640, 480}, {640, 480});
+    EXPECT_EQ(c.sx0, -28);
+    EXPECT_EQ(c.sy0, -12);
+    EXPECT_EQ(c.u_lo, 28);
+    EXPECT_EQ(c.v_lo, 12);
+    EXPECT_TRUE(c.matchable());
+    EXPECT_FALSE(tm_area({2, 10}, {}, {640, 480}, {640, 480}).template_ok);
+    EXPECT_FALSE(tm_area({636, 10}, {}, {640, 480}, {640, 480}).template_ok);
+    EXPECT_TRUE(tm_area({635, 475}, {}, {640, 480}, {640, 480}).template_ok);
+    // Offsets move the centre; far enough out, no window is left.
+    const TmArea o = tm_area({100, 50}, {-5, 7}, {640, 480}, {640, 480});
+    EXPECT_EQ(o.sx0, 64);
+    EXPECT_EQ(o.sy0, 42);
+    EXPECT_FALSE(tm_area({100, 50}, {700, 0}, {640, 480}, {640, 480}).matchable());
 }
 
-TEST(TmGolden, PackingByHand) {
-  const TmPair p{1023, 511, 5, 6, 0x3FFFFF, {1, 2, 3, 4}, 0xA};
-  const auto b = tm_pack(p);
-  EXPECT_EQ(b[0], (1023ull << 54) | (511ull << 45) | (5ull << 35) | (6ull << 26) |
-                      (0x3FFFFFull << 4) | 0xA);
-  EXPECT_EQ(b[1], (1ull << 22) | 2);
-  EXPECT_EQ(b[2], (3ull << 22) | 4);
-  TmFrame f;
-  f.pairs.resize(7);
-  f.dropped = 2;
-  EXPECT_EQ(tm_marker(f), (2ull << 19) | 7);
+// The beats themselves are tested in formats/tests; here the frame's marker.
+TEST(TmGolden, MarkerCountsPairsAndDrops) {
+    TmFrame f;
+    f.pairs.resize(7);
+    f.dropped = 2;
+    EXPECT_EQ(tm_marker(f), (2ull << 19) | 7);
 }
 
 // Known integer motion on noise (no ambiguity): every feature finds itself moved, with SSD 0
 // and non-zero neighbours.
 TEST(TmGolden, KnownTranslationOnNoise) {
-  const cv::Mat a = noise(160, 120, 7);
-  for (const auto& [dx, dy] : {std::pair{0, 0}, {5, -3}, {-20, 9}, {24, -11}}) {
-    const cv::Mat b = shift(a, dx, dy);
-    std::vector<TmFeature> f;
-    for (int y = 40; y < 80; y += 7)
-      for (int x = 50; x < 110; x += 5) f.push_back({x, y});
-    const TmFrame r = tm_match(a, b, f);
-    ASSERT_EQ(r.pairs.size(), f.size());
-    for (const TmPair& p : r.pairs) {
-      EXPECT_EQ(p.x2, p.x + dx) << "dx " << dx;
-      EXPECT_EQ(p.y2, p.y + dy) << "dy " << dy;
-      EXPECT_EQ(p.ssd, 0u);
-      EXPECT_EQ(p.nbr_valid, 0xF);
-      for (uint32_t n : p.ssd_nbr) EXPECT_GT(n, 0u);
+    const cv::Mat a = noise(160, 120, 7);
+    for (const auto& [dx, dy] : {std::pair{0, 0}, {5, -3}, {-20, 9}, {24, -11}}) {
+        const cv::Mat b = shift(a, dx, dy);
+        std::vector<TmFeature> f;
+        for (int y = 40; y < 80; y += 7)
+            for (int x = 50; x < 110; x += 5) f.push_back({x, y});
+        const TmFrame r = tm_match(a, b, f);
+        ASSERT_EQ(r.pairs.size(), f.size());
+        for (const TmPair& p : r.pairs) {
+            EXPECT_EQ(p.x2, p.x + dx) << "dx " << dx;
+            EXPECT_EQ(p.y2, p.y + dy) << "dy " << dy;
+            EXPECT_EQ(p.ssd, 0u);
+            EXPECT_EQ(p.nbr_valid, 0xF);
+            for (uint32_t n : p.ssd_nbr) EXPECT_GT(n, 0u);
+        }
     }
-  }
 }
 
 TEST(TmGolden, BordersDropOrClamp) {
-  const cv::Mat a = noise(61, 23, 3);
-  std::vector<TmFeature> f;
-  for (int y = 0; y < 23; ++y)
-    for (int x = 0; x < 61; ++x)
-      if (x == 0 || y == 0 || x == 60 || y == 22 || x == 3 || y == 3 || x == 56 || y == 18)
-        f.push_back({x, y});
-  const TmFrame r = tm_match(a, a, f);
-  size_t ok = 0;
-  for (const TmFeature& q : f) ok += tm_area(q, {}, a.size(), a.size()).matchable();
-  EXPECT_EQ(r.pairs.size(), ok);
-  EXPECT_EQ(r.dropped, f.size() - ok);
-  EXPECT_GT(ok, 50u);
-  for (const TmPair& p : r.pairs) {
-    EXPECT_EQ(p.ssd, 0u);
-    EXPECT_EQ(p.x2, p.x);
-    EXPECT_EQ(p.y2, p.y);
-  }
+    const cv::Mat a = noise(61, 23, 3);
+    std::vector<TmFeature> f;
+    for (int y = 0; y < 23; ++y)
+        for (int x = 0; x < 61; ++x)
+            if (x == 0 || y == 0 || x == 60 || y == 22 || x == 3 || y == 3 || x == 56 || y == 18)
+                f.push_back({x, y});
+    const TmFrame r = tm_match(a, a, f);
+    size_t ok = 0;
+    for (const TmFeature& q : f) ok += tm_area(q, {}, a.size(), a.size()).matchable();
+    EXPECT_EQ(r.pairs.size(), ok);
+    EXPECT_EQ(r.dropped, f.size() - ok);
+    EXPECT_GT(ok, 50u);
+    for (const TmPair& p : r.pairs) {
+        EXPECT_EQ(p.ssd, 0u);
+        EXPECT_EQ(p.x2, p.x);
+        EXPECT_EQ(p.y2, p.y);
+    }
 }
 
 // Section 2 against OpenCV: TM_SQDIFF over the valid windows of every feature has its argmin
 // where the golden model put the match, unless the two SSDs tie exactly.
 void expect_opencv_argmin(const cv::Mat& a, const cv::Mat& b, const std::vector<TmFeature>& f,
                           const TmConfig& cfg, const char* what) {
-  const TmFrame r = tm_match(a, b, f, cfg);
-  size_t checked = 0, ties = 0;
-  for (const TmPair& p : r.pairs) {
-    const TmFeature q{p.x, p.y};
-    const TmArea ar = tm_area(q, cfg, a.size(), b.size());
-    const cv::Rect roi(ar.sx0 + ar.u_lo, ar.sy0 + ar.v_lo, ar.u_hi - ar.u_lo + 8, ar.v_hi - ar.v_lo + 8);
-    const cv::Mat tmpl = a(cv::Rect(p.x - 3, p.y - 3, 8, 8));
-    cv::Mat res;
-    cv::matchTemplate(b(roi), tmpl, res, cv::TM_SQDIFF);
-    double mn = 0;
-    cv::Point loc;
-    cv::minMaxLoc(res, &mn, nullptr, &loc, nullptr);
-    const int u = ar.u_lo + loc.x, v = ar.v_lo + loc.y;
-    const int gu = p.x2 - 3 - ar.sx0, gv = p.y2 - 3 - ar.sy0;
-    if (u != gu || v != gv) {
-      // Only an exact tie may differ (OpenCV's float sums can order equal SSDs either way).
-      ASSERT_EQ(tm_ssd(a, b, q, ar, u, v), p.ssd) << what << " feature " << p.x << "," << p.y;
-      ++ties;
+    const TmFrame r = tm_match(a, b, f, cfg);
+    size_t checked = 0, ties = 0;
+    for (const TmPair& p : r.pairs) {
+        const TmFeature q{p.x, p.y};
+        const TmArea ar = tm_area(q, cfg, a.size(), b.size());
+        const cv::Rect roi(ar.sx0 + ar.u_lo, ar.sy0 + ar.v_lo, ar.u_hi - ar.u_lo + 8,
+                           ar.v_hi - ar.v_lo + 8);
+        const cv::Mat tmpl = a(cv::Rect(p.x - 3, p.y - 3, 8, 8));
+        cv::Mat res;
+        cv::matchTemplate(b(roi), tmpl, res, cv::TM_SQDIFF);
+        double mn = 0;
+        cv::Point loc;
+        cv::minMaxLoc(res, &mn, nullptr, &loc, nullptr);
+        const int u = ar.u_lo + loc.x, v = ar.v_lo + loc.y;
+        const int gu = p.x2 - 3 - ar.sx0, gv = p.y2 - 3 - ar.sy0;
+        if (u != gu || v != gv) {
+            // Only an exact tie may differ (OpenCV's float sums can order equal SSDs either way).
+            ASSERT_EQ(tm_ssd(a, b, q, ar, u, v), p.ssd) << what << " feature " << p.x << "," << p.y;
+            ++ties;
+        }
+        // OpenCV sums in float via the correlation form; a few units of rounding are expected.
+        EXPECT_NEAR(mn, p.ssd, 8.0) << what;
+        ++checked;
     }
-    // OpenCV sums in float via the correlation form; a few units of rounding are expected.
-    EXPECT_NEAR(mn, p.ssd, 8.0) << what;
-    ++checked;
-  }
-  EXPECT_GT(checked, 100u) << what;
-  std::cout << "[ opencv ] " << what << ": " << checked << " features, argmin equal on "
-            << checked - ties << ", exact ties " << ties << "\n";
+    EXPECT_GT(checked, 100u) << what;
+    std::cout << "[ opencv ] " << what << ": " << checked << " features, argmin equal on "
+              << checked - ties << ", exact ties " << ties << "\n";
 }
 
 TEST(TmGolden, ArgminMatchesOpenCvOnRealMotion) {
-  const cv::Mat a = load("aero1_640x480.png");
-  const std::vector<TmFeature> f = harris_features(a, 0);
-  const cv::Point2f c(320, 240);
-  cv::Mat rot, scl, tr;
-  cv::warpAffine(a, rot, cv::getRotationMatrix2D(c, 2.0, 1.0), a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  cv::warpAffine(a, scl, cv::getRotationMatrix2D(c, 0.0, 1.03), a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  tr = shift(a, 7, -4);
-  expect_opencv_argmin(a, tr, f, {}, "translation (7,-4)");
-  expect_opencv_argmin(a, rot, f, {}, "rotation 2 deg");
-  expect_opencv_argmin(a, scl, f, {}, "scale 1.03");
-  expect_opencv_argmin(a, load("aero3_640x480.png"), f, {3, -2}, "aero1->aero3, offset (3,-2)");
+    const cv::Mat a = load("aero1_640x480.png");
+    const std::vector<TmFeature> f = harris_features(a, 0);
+    const cv::Point2f c(320, 240);
+    cv::Mat rot, scl, tr;
+    cv::warpAffine(a, rot, cv::getRotationMatrix2D(c, 2.0, 1.0), a.size(), cv::INTER_LINEAR,
+                   cv::BORDER_REFLECT);
+    cv::warpAffine(a, scl, cv::getRotationMatrix2D(c, 0.0, 1.03), a.size(), cv::INTER_LINEAR,
+                   cv::BORDER_REFLECT);
+    tr = shift(a, 7, -4);
+    expect_opencv_argmin(a, tr, f, {}, "translation (7,-4)");
+    expect_opencv_argmin(a, rot, f, {}, "rotation 2 deg");
+    expect_opencv_argmin(a, scl, f, {}, "scale 1.03");
+    expect_opencv_argmin(a, load("aero3_640x480.png"), f, {3, -2}, "aero1->aero3, offset (3,-2)");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Connected components from streaks: union-find over row-adjacent overlapping streaks (docs/color.md 5).
+// Connected components from streaks: union-find over row-adjacent overlapping streaks
+// (docs/color.md 5).
 #include "helios/sw/color/components.hpp"
 
 #include <algorithm>
@@ -14,7 +15,9 @@ namespace {
 // first streak in sorted (raster) order.
 class DisjointSets {
 public:
-    explicit DisjointSets(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), size_t{0}); }
+    explicit DisjointSets(size_t n) : parent_(n) {
+        std::iota(parent_.begin(), parent_.end(), size_t{0});
+    }
     size_t find(size_t i) {
         while (parent_[i] != i) {
             parent_[i] = parent_[parent_[i]];
@@ -36,25 +39,29 @@ private:
 
 }  // namespace
 
-std::vector<Component> connected_components(std::span<const Streak> input, const ComponentOptions& options) {
+std::vector<Component> connected_components(std::span<const Streak> input,
+                                            const ComponentOptions& options) {
     std::vector<Streak> s(input.begin(), input.end());
     for (const Streak& t : s)
-        if (t.x_end < t.x_start || t.colour < 0 || t.y < 0)
-            throw std::invalid_argument("helios::sw::color::connected_components: malformed streak");
+        if (t.x_end < t.x_start || t.color < 0 || t.y < 0)
+            throw std::invalid_argument(
+                "helios::sw::color::connected_components: malformed streak");
     std::sort(s.begin(), s.end(), [](const Streak& a, const Streak& b) {
-        return std::tie(a.colour, a.y, a.x_start) < std::tie(b.colour, b.y, b.x_start);
+        return std::tie(a.color, a.y, a.x_start) < std::tie(b.color, b.y, b.x_start);
     });
     // 8-connectivity also joins streaks that only touch diagonally: widen by one pixel.
     const int reach = options.connectivity == Connectivity::Eight ? 1 : 0;
 
     DisjointSets sets(s.size());
-    // Row ranges [begin, end) of one colour; the previous row's streaks are swept with a
+    // Row ranges [begin, end) of one color; the previous row's streaks are swept with a
     // second pointer, since both rows are sorted by x_start and do not overlap within a row.
     size_t prev_begin = 0, prev_end = 0, row_begin = 0;
     while (row_begin < s.size()) {
         size_t row_end = row_begin;
-        while (row_end < s.size() && s[row_end].colour == s[row_begin].colour && s[row_end].y == s[row_begin].y) ++row_end;
-        const bool adjacent = prev_end > prev_begin && s[prev_begin].colour == s[row_begin].colour &&
+        while (row_end < s.size() && s[row_end].color == s[row_begin].color &&
+               s[row_end].y == s[row_begin].y)
+            ++row_end;
+        const bool adjacent = prev_end > prev_begin && s[prev_begin].color == s[row_begin].color &&
                               s[prev_begin].y + 1 == s[row_begin].y;
         if (adjacent) {
             size_t j = prev_begin;
@@ -62,7 +69,8 @@ std::vector<Component> connected_components(std::span<const Streak> input, const
                 // Skip previous-row streaks that end before this one can reach them; they
                 // cannot reach later (further right) streaks of this row either.
                 while (j < prev_end && s[j].x_end + reach < s[i].x_start) ++j;
-                for (size_t k = j; k < prev_end && s[k].x_start <= s[i].x_end + reach; ++k) sets.join(i, k);
+                for (size_t k = j; k < prev_end && s[k].x_start <= s[i].x_end + reach; ++k)
+                    sets.join(i, k);
             }
         }
         prev_begin = row_begin;
@@ -79,7 +87,7 @@ std::vector<Component> connected_components(std::span<const Streak> input, const
         if (slot[r] == SIZE_MAX) {
             slot[r] = comps.size();
             Component c;
-            c.colour = s[i].colour;
+            c.color = s[i].color;
             c.x_min = s[i].x_start;
             c.x_max = s[i].x_end;
             c.y_min = c.y_max = s[i].y;

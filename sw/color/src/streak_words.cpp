@@ -9,13 +9,12 @@ std::vector<StreakFrame> decode_streak_words(std::span<const StreakWord> words) 
     StreakFrame cur;
     for (const StreakWord& w : words) {
         if (w.last) {
-            cur.count = w.data & 0xffffffu;
-            cur.dropped = (w.data >> 31) & 1u;
+            cur.count = static_cast<uint32_t>(formats::color::FrameEndCount::get(w.data));
+            cur.dropped = formats::color::FrameEndDropped::get(w.data) != 0;
             frames.push_back(std::move(cur));
             cur = StreakFrame{};
         } else {
-            cur.streaks.push_back(Streak{static_cast<int>(w.data >> 29), static_cast<int>((w.data >> 20) & 0x1ffu),
-                                         static_cast<int>((w.data >> 10) & 0x3ffu), static_cast<int>(w.data & 0x3ffu)});
+            cur.streaks.push_back(formats::color::unpack_streak(w.data));
         }
     }
     return frames;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Connected components from streaks against cv::connectedComponentsWithStats on real and adversarial masks.
+// Connected components from streaks against cv::connectedComponentsWithStats on real and
+// adversarial masks.
 #include <algorithm>
 #include <cstdint>
 #include <random>
@@ -22,19 +23,20 @@ namespace {
 using namespace helios::sw::color;
 using Stat = std::tuple<int, int, int, int, int64_t>;  // left, top, width, height, area
 
-// The streaks of a 0/1 mask, made by the golden streak finder (colour 0).
+// The streaks of a 0/1 mask, made by the golden streak finder (color 0).
 std::vector<Streak> streaks_of(const cv::Mat& mask) {
     std::vector<uint8_t> labels(mask.begin<uint8_t>(), mask.end<uint8_t>());
     for (auto& l : labels) l = l ? 1 : 0;
     std::vector<Streak> out;
     for (const auto& g : helios::golden::find_streaks(labels, mask.cols, mask.rows, 1))
-        out.push_back(Streak{g.colour, g.y, g.x_start, g.x_end});
+        out.push_back(Streak{g.color, g.y, g.x_start, g.x_end});
     return out;
 }
 
 std::vector<Stat> opencv_stats(const cv::Mat& mask, int connectivity) {
     cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, connectivity, CV_32S);
+    const int n =
+        cv::connectedComponentsWithStats(mask, labels, stats, centroids, connectivity, CV_32S);
     std::vector<Stat> out;
     for (int i = 1; i < n; ++i)  // 0 is the background
         out.emplace_back(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
@@ -63,7 +65,9 @@ std::pair<size_t, size_t> expect_like_opencv(const cv::Mat& mask) {
     return {c4.size(), c8.size()};
 }
 
-cv::Mat blank(int w, int h) { return cv::Mat::zeros(h, w, CV_8UC1); }
+cv::Mat blank(int w, int h) {
+    return cv::Mat::zeros(h, w, CV_8UC1);
+}
 
 TEST(Components, UShapesAreOneComponent) {
     cv::Mat m = blank(40, 30);
@@ -102,7 +106,8 @@ TEST(Components, Checkerboard) {
     for (int y = 0; y < m.rows; ++y)
         for (int x = 0; x < m.cols; ++x) m.at<uint8_t>(y, x) = ((x + y) & 1) ? 255 : 0;
     // 4-connected every pixel is alone; 8-connected the diagonals join them all.
-    EXPECT_EQ(expect_like_opencv(m), (std::pair<size_t, size_t>{static_cast<size_t>(cv::countNonZero(m)), 1}));
+    EXPECT_EQ(expect_like_opencv(m),
+              (std::pair<size_t, size_t>{static_cast<size_t>(cv::countNonZero(m)), 1}));
 }
 
 TEST(Components, OnePixelComponentsAndFullMask) {
@@ -120,7 +125,8 @@ TEST(Components, RandomMasks) {
     for (int i = 0; i < 20; ++i) {
         cv::Mat m = blank(50 + i, 30 + i);
         const unsigned density = 1 + static_cast<unsigned>(i % 4);  // 1/16 .. 4/16 .. then noise
-        for (auto it = m.begin<uint8_t>(); it != m.end<uint8_t>(); ++it) *it = (rng() % 8) < density ? 255 : 0;
+        for (auto it = m.begin<uint8_t>(); it != m.end<uint8_t>(); ++it)
+            *it = (rng() % 8) < density ? 255 : 0;
         expect_like_opencv(m);
     }
 }
@@ -131,7 +137,8 @@ TEST(Components, RealImageMasks) {
         ASSERT_FALSE(bgr.empty()) << name;
         cv::Mat rgb;
         cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-        const cv::Mat hsv = helios::golden::rgb565_to_hsv(helios::golden::rgb888_to_rgb565(rgb), rgb.cols, rgb.rows);
+        const cv::Mat hsv = helios::golden::rgb565_to_hsv(helios::golden::rgb888_to_rgb565(rgb),
+                                                          rgb.cols, rgb.rows);
         const std::vector<helios::golden::HsvBounds> boxes{{170, 10, 60, 255, 40, 255, true},
                                                            {20, 40, 40, 255, 40, 255, true},
                                                            {0, 179, 0, 60, 100, 200, true}};
@@ -139,19 +146,19 @@ TEST(Components, RealImageMasks) {
         for (int c = 0; c < 3; ++c) {
             cv::Mat m = blank(rgb.cols, rgb.rows);
             for (size_t p = 0; p < labels.size(); ++p) m.data[p] = ((labels[p] >> c) & 1) ? 255 : 0;
-            SCOPED_TRACE(std::string(name) + " colour " + std::to_string(c));
+            SCOPED_TRACE(std::string(name) + " color " + std::to_string(c));
             expect_like_opencv(m);
         }
     }
 }
 
-TEST(Components, CentresMassThresholdAndColours) {
-    // A 3x3 square and an L of mass 4 in colour 1, one pixel of colour 0.
-    const std::vector<Streak> s{{1, 0, 0, 2}, {1, 1, 0, 2}, {1, 2, 0, 2}, {1, 5, 0, 0}, {1, 6, 0, 2},
-                                {0, 9, 9, 9}};
+TEST(Components, CentresMassThresholdAndColors) {
+    // A 3x3 square and an L of mass 4 in color 1, one pixel of color 0.
+    const std::vector<Streak> s{{1, 0, 0, 2}, {1, 1, 0, 2}, {1, 2, 0, 2},
+                                {1, 5, 0, 0}, {1, 6, 0, 2}, {0, 9, 9, 9}};
     const auto all = connected_components(s);
     ASSERT_EQ(all.size(), 3u);
-    EXPECT_EQ(all[0].colour, 0);
+    EXPECT_EQ(all[0].color, 0);
     EXPECT_EQ(all[1].mass, 9);
     EXPECT_DOUBLE_EQ(all[1].box_x, 1.0);
     EXPECT_DOUBLE_EQ(all[1].centroid_y, 1.0);
@@ -166,9 +173,9 @@ TEST(Components, CentresMassThresholdAndColours) {
 }
 
 TEST(Components, DecodeWords) {
-    const std::vector<StreakWord> w{{helios::golden::streak_word({3, 17, 5, 9}), false},
-                                    {helios::golden::frame_end_word(2, true), true},
-                                    {helios::golden::frame_end_word(0, false), true}};
+    const std::vector<StreakWord> w{{helios::formats::color::pack_streak({3, 17, 5, 9}), false},
+                                    {helios::formats::color::frame_end(2, true), true},
+                                    {helios::formats::color::frame_end(0, false), true}};
     const auto f = decode_streak_words(w);
     ASSERT_EQ(f.size(), 2u);
     ASSERT_EQ(f[0].streaks.size(), 1u);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Bit-exact golden model of hsv_threshold (docs/color.md section 2): per-colour inclusive HSV boxes.
+// Bit-exact golden model of hsv_threshold (docs/color.md section 2): per-color inclusive HSV
+// boxes.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,7 @@
 
 namespace helios::golden {
 
-// One colour's setting. h_lo > h_hi is a hue range that wraps through 0 (red).
+// One color's setting. h_lo > h_hi is a hue range that wraps through 0 (red).
 struct HsvBounds {
     uint8_t h_lo = 0, h_hi = 179;
     uint8_t s_lo = 0, s_hi = 255;
@@ -21,9 +22,9 @@ struct HsvBounds {
 };
 
 bool in_bounds(Hsv p, const HsvBounds& b);
-// Bit c is set iff the pixel is in colour c's box (at most 8 colours).
-uint8_t hsv_label(Hsv p, std::span<const HsvBounds> colours);
+// Bit c is set iff the pixel is in color c's box (at most 8 colors).
+uint8_t hsv_label(Hsv p, std::span<const HsvBounds> colors);
 // Labels of a CV_8UC3 H, S, V image, raster order.
-std::vector<uint8_t> hsv_labels(const cv::Mat& hsv, std::span<const HsvBounds> colours);
+std::vector<uint8_t> hsv_labels(const cv::Mat& hsv, std::span<const HsvBounds> colors);
 
 }  // namespace helios::golden

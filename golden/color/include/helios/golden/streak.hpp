@@ -5,26 +5,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "helios/formats/color.hpp"
+
 namespace helios::golden {
 
-// A run of one colour in one row, x_start..x_end inclusive.
-struct Streak {
-    int colour = 0;
-    int y = 0;
-    int x_start = 0;
-    int x_end = 0;
-    bool operator==(const Streak&) const = default;
-};
+using formats::color::Streak;
 
-// Record word (tlast = 0): {colour[2:0], y[8:0], x_start[9:0], x_end[9:0]}.
-uint32_t streak_word(const Streak& s);
-// End-of-frame word (tlast = 1): {dropped, 7'b0, count[23:0]}.
-uint32_t frame_end_word(uint32_t count, bool dropped);
-
-// The streaks of one clean frame of labels (raster order, bit c = colour c), in output order:
+// The streaks of one clean frame of labels (raster order, bit c = color c), in output order:
 // by the pixel that ends the run (a run ending at a zero pixel ends at that pixel, one ending
-// at the row end at the last pixel), then by colour.
-std::vector<Streak> find_streaks(const std::vector<uint8_t>& labels, int width, int height, int colours);
+// at the row end at the last pixel), then by color.
+std::vector<Streak> find_streaks(const std::vector<uint8_t>& labels, int width, int height,
+                                 int colors);
 
 // One output word with its sideband.
 struct StreakOut {
@@ -39,7 +30,7 @@ struct StreakOut {
 class StreakFinderModel {
 public:
     // max_width/max_height: the core's WIDTH/HEIGHT parameters.
-    StreakFinderModel(int colours, int max_width, int max_height);
+    StreakFinderModel(int colors, int max_width, int max_height);
 
     // width/height: the width_i/height_i inputs at this beat (used on a frame's first pixel).
     void beat(uint8_t label, bool last, bool user, int width, int height);
@@ -52,10 +43,10 @@ public:
 private:
     void start_frame(int width, int height);
     void pixel(uint8_t label, bool last);
-    void emit_record(int colour, int x_end);
+    void emit_record(int color, int x_end);
     void end_frame();
 
-    int colours_, max_w_, max_h_;
+    int colors_, max_w_, max_h_;
     bool in_frame_ = false;
     int w_ = 0, h_ = 0, x_ = 0, y_ = 0;
     std::vector<bool> open_;

@@ -13,10 +13,10 @@ namespace helios::golden {
 
 // One AXI4-Stream word on either side of the core.
 struct PqWord {
-  uint64_t data = 0;
-  bool last = false;  // input: end-of-frame marker; output: the list's marker
-  bool user = false;  // first word of a frame / of a list
-  friend bool operator==(const PqWord&, const PqWord&) = default;
+    uint64_t data = 0;
+    bool last = false;  // input: end-of-frame marker; output: the list's marker
+    bool user = false;  // first word of a frame / of a list
+    friend bool operator==(const PqWord&, const PqWord&) = default;
 };
 
 // Bits of frame_err_o (docs/pq.md section 5).
@@ -29,11 +29,12 @@ inline constexpr uint8_t kPqErrNoUser = 1u << 2;        // a frame's first word 
 std::vector<bool> pq_first_words(const std::vector<PqWord>& in);
 
 struct PqStreamResult {
-  std::vector<PqWord> out;                   // every output word, in order
-  std::vector<std::vector<PqFeature>> lists;  // each complete frame's list (what out carries)
-  std::vector<std::vector<PqFeature>> candidates;  // each complete frame's candidates
-  uint8_t errors = 0;                        // frame_err_o after the whole stream
-  size_t open_words = 0;                     // words of a last frame that has not ended yet
+    std::vector<PqWord> out;  // every output word, in order
+    std::vector<std::vector<formats::Feature>>
+        lists;  // each complete frame's list (what out carries)
+    std::vector<std::vector<formats::Feature>> candidates;  // each complete frame's candidates
+    uint8_t errors = 0;                                     // frame_err_o after the whole stream
+    size_t open_words = 0;  // words of a last frame that has not ended yet
 };
 
 // The whole core on a word stream from reset: frames as in section 2, each frame's list by

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Bit-exact golden model of tm_core (docs/tm.md sections 1 to 3): features of one image matched by SSD in the next.
+// Bit-exact golden model of tm_core (docs/tm.md sections 1 to 3): features of one image matched by
+// SSD in the next.
 //
 // Whole-image loops written from the specification; nothing here mirrors the RTL's SRAM
 // traffic, PEs or timing (FIFO overflow, which depends on timing, is not modelled).
@@ -11,55 +12,47 @@
 
 #include <opencv2/core.hpp>
 
+#include "helios/formats/tm.hpp"
+
 namespace helios::golden {
 
-inline constexpr int kTmTemplate = 8;        // template and window side
-inline constexpr int kTmSearchCols = 64;     // search area width
-inline constexpr int kTmSearchRows = 32;     // search area height
+inline constexpr int kTmTemplate = 8;                                // template and window side
+inline constexpr int kTmSearchCols = 64;                             // search area width
+inline constexpr int kTmSearchRows = 32;                             // search area height
 inline constexpr int kTmWindowsU = kTmSearchCols - kTmTemplate + 1;  // 57
 inline constexpr int kTmWindowsV = kTmSearchRows - kTmTemplate + 1;  // 25
-inline constexpr int kTmAnchor = 3;          // feature / match position inside the 8x8
-
-// Bits of TmPair::nbr_valid, the order of ssd_nbr (= helios::sw::NeighbourBit).
-enum TmNeighbour : uint8_t { kTmLeft = 1, kTmRight = 2, kTmUp = 4, kTmDown = 8 };
+inline constexpr int kTmAnchor = 3;  // feature / match position inside the 8x8
 
 struct TmConfig {
-  int search_dx = 0;  // search_dx_i: moves the search centre (feature prediction)
-  int search_dy = 0;  // search_dy_i
+    int search_dx = 0;  // search_dx_i: moves the search centre (feature prediction)
+    int search_dy = 0;  // search_dy_i
 };
 
 struct TmFeature {
-  int x;
-  int y;
+    int x;
+    int y;
 };
 
-// Field names and flag order of helios::sw::CorrelatedPair, so conversion is a field copy.
-struct TmPair {
-  int x, y;    // the feature in the template image
-  int x2, y2;  // the match (window pixel (3,3)) in the search image
-  uint32_t ssd;
-  std::array<uint32_t, 4> ssd_nbr;  // left, right, up, down (0 where not valid)
-  uint8_t nbr_valid;                // TmNeighbour bits
-  friend bool operator==(const TmPair&, const TmPair&) = default;
-};
+// One matched pair, as the core reports it (helios/formats/tm.hpp).
+using TmPair = formats::tm::Pair;
 
 struct TmFrame {
-  std::vector<TmPair> pairs;
-  uint32_t dropped = 0;  // template outside the image, or no valid window
+    std::vector<TmPair> pairs;
+    uint32_t dropped = 0;  // template outside the image, or no valid window
 };
 
 // Section 1: the search area of one feature and its valid windows.
 struct TmArea {
-  int sx0 = 0, sy0 = 0;              // top-left of the 64x32 area (sx0 a multiple of 4)
-  int u_lo = 0, u_hi = -1, v_lo = 0, v_hi = -1;  // valid windows, inclusive
-  bool template_ok = false;
-  bool matchable() const { return template_ok && u_lo <= u_hi && v_lo <= v_hi; }
+    int sx0 = 0, sy0 = 0;  // top-left of the 64x32 area (sx0 a multiple of 4)
+    int u_lo = 0, u_hi = -1, v_lo = 0, v_hi = -1;  // valid windows, inclusive
+    bool template_ok = false;
+    bool matchable() const { return template_ok && u_lo <= u_hi && v_lo <= v_hi; }
 };
 TmArea tm_area(TmFeature f, const TmConfig& cfg, cv::Size template_image, cv::Size search_image);
 
 // SSD of window (u, v) of `area` (section 2); tmpl and search are CV_8UC1.
-uint32_t tm_ssd(const cv::Mat& tmpl, const cv::Mat& search, TmFeature f, const TmArea& area,
-                int u, int v);
+uint32_t tm_ssd(const cv::Mat& tmpl, const cv::Mat& search, TmFeature f, const TmArea& area, int u,
+                int v);
 
 // The whole frame: one TmPair per matchable feature, in input order. Throws
 // std::invalid_argument unless both images are CV_8UC1 within 8..1024 x 8..512 and every
@@ -67,8 +60,7 @@ uint32_t tm_ssd(const cv::Mat& tmpl, const cv::Mat& search, TmFeature f, const T
 TmFrame tm_match(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
                  const TmConfig& cfg = {});
 
-// Section 3: the three 64-bit beats of a pair and the end-of-frame marker.
-std::array<uint64_t, 3> tm_pack(const TmPair& p);
+// Section 3: the end-of-frame marker of a frame's list (formats::tm packs the pairs).
 uint64_t tm_marker(const TmFrame& f);
 
 }  // namespace helios::golden

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Connected components from streaks (thesis 5.3.4, with merging): bounding box, centres and mass per component.
+// Connected components from streaks (thesis 5.3.4, with merging): bounding box, centres and mass
+// per component.
 #pragma once
 
 #include <cstdint>
@@ -18,7 +19,7 @@ struct ComponentOptions {
 };
 
 struct Component {
-    int colour = 0;
+    int color = 0;
     int x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // inclusive bounding box
     int64_t mass = 0;                                // pixel count
     double box_x = 0, box_y = 0;                     // thesis equation 5.4: bounding-box centre
@@ -26,8 +27,9 @@ struct Component {
     int streaks = 0;
 };
 
-// Streaks of any colours, any order, no two of one colour overlapping. Components never span
-// colours. Result order: by colour, then by the raster position of the component's first pixel.
-std::vector<Component> connected_components(std::span<const Streak> streaks, const ComponentOptions& options = {});
+// Streaks of any colors, any order, no two of one color overlapping. Components never span
+// colors. Result order: by color, then by the raster position of the component's first pixel.
+std::vector<Component> connected_components(std::span<const Streak> streaks,
+                                            const ComponentOptions& options = {});
 
 }  // namespace helios::sw::color

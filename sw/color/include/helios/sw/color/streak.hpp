@@ -1,26 +1,23 @@
 // SPDX-License-Identifier: Apache-2.0
-// A streak (a run of one colour in one row) and the record words the streak finder sends (docs/color.md 3.3).
+// A streak (a run of one color in one row) and the record words the streak finder sends
+// (docs/color.md 3.3).
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "helios/formats/color.hpp"
+
 namespace helios::sw::color {
 
-struct Streak {
-    int colour = 0;
-    int y = 0;
-    int x_start = 0;  // inclusive
-    int x_end = 0;    // inclusive, >= x_start
-    bool operator==(const Streak&) const = default;
-};
+using formats::color::Streak;
 
 // One frame as read from the record stream.
 struct StreakFrame {
     std::vector<Streak> streaks;
-    uint32_t count = 0;     // records the hardware found in the frame (from the end-of-frame word)
-    bool dropped = false;   // the hardware lost some of them (overflow)
+    uint32_t count = 0;    // records the hardware found in the frame (from the end-of-frame word)
+    bool dropped = false;  // the hardware lost some of them (overflow)
     // Every record of the frame arrived: count == streaks.size() and nothing dropped.
     bool complete() const { return !dropped && count == streaks.size(); }
 };

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The thesis's minimum-distance correlation of two consecutive frames' feature lists (docs/pq.md section 8).
+// The thesis's minimum-distance correlation of two consecutive frames' feature lists (docs/pq.md
+// section 8).
 #pragma once
 
 #include <cstddef>
@@ -11,10 +12,10 @@
 namespace helios::sw::pq {
 
 struct Match {
-  std::size_t prev;   // index into the earlier frame's list
-  std::size_t cur;    // index into the later frame's list
-  uint32_t distance;  // Manhattan, < min_dist
-  friend bool operator==(const Match&, const Match&) = default;
+    std::size_t prev;   // index into the earlier frame's list
+    std::size_t cur;    // index into the later frame's list
+    uint32_t distance;  // Manhattan, < min_dist
+    friend bool operator==(const Match&, const Match&) = default;
 };
 
 // For each feature of `prev`, strongest (first) first, the nearest feature of `cur` that is not

@@ -1,0 +1,188 @@
+# SPDX-License-Identifier: Apache-2.0
+# The one registry of RTL tops and their parameter variants: each helios_core() call is one
+# variant, and from it come its verilated model (MODEL), its lint run and its synthesis run.
+#
+#   helios_core(harris_core DIRS harris common MODEL Vharris_core)
+#   helios_core(harris_core DIRS harris common MODEL Vharris_core_17x9 PARAMS WIDTH=17 HEIGHT=9)
+#   helios_core(harris_core DIRS harris common PARAMS WIDTH=1024 HEIGHT=512 STRENGTH_EN=0)
+#
+# The top is rtl/<first dir>/<top>.v; every other module is found by file name in DIRS (one
+# module per file). A variant with MODEL becomes the static library helios_model_<MODEL> (class
+# <MODEL>, header <MODEL>.h), which a test links when it uses that model; every variant is linted
+# (target lint); the variant with default parameters, and any with SYNTH, is synthesized
+# (targets synth_xc7, synth_xc4v).
+
+get_filename_component(HELIOS_ROOT "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+set(HELIOS_RTL_DIR "${HELIOS_ROOT}/rtl")
+set(HELIOS_VLT "${HELIOS_ROOT}/rtl/lint.vlt")
+set(HELIOS_LINT_DIR "${CMAKE_BINARY_DIR}/lint")
+set(HELIOS_SYNTH_DIR "${CMAKE_BINARY_DIR}/synth")
+set(HELIOS_SYNTH_FAMILIES xc7 xc4v)
+file(MAKE_DIRECTORY "${HELIOS_LINT_DIR}")
+
+find_program(HELIOS_YOSYS yosys REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+# The Verilator runtime, compiled once: verilate() would add it to every model's library, and
+# two models in one executable would then carry it twice.
+add_library(helios_verilator_rt STATIC
+    ${VERILATOR_ROOT}/include/verilated.cpp
+    ${VERILATOR_ROOT}/include/verilated_fst_c.cpp
+    ${VERILATOR_ROOT}/include/verilated_threads.cpp)
+target_include_directories(helios_verilator_rt SYSTEM PUBLIC
+    ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+target_compile_definitions(helios_verilator_rt PRIVATE
+    VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
+target_compile_options(helios_verilator_rt PRIVATE -w)
+target_link_libraries(helios_verilator_rt PUBLIC ZLIB::ZLIB Threads::Threads)
+
+# Collected by helios_core() and turned into commands and targets by helios_rtl_targets().
+set_property(GLOBAL PROPERTY HELIOS_CORE_VARIANTS "")
+
+function(helios_core top)
+    cmake_parse_arguments(HC "SYNTH" "MODEL" "DIRS;PARAMS" ${ARGN})
+    list(GET HC_DIRS 0 top_dir)
+    set(src "${HELIOS_RTL_DIR}/${top_dir}/${top}.v")
+    if(NOT EXISTS "${src}")
+        message(FATAL_ERROR "helios_core: ${src} does not exist")
+    endif()
+    set(libs "")
+    foreach(d ${HC_DIRS})
+        list(APPEND libs -y ${HELIOS_RTL_DIR}/${d})
+    endforeach()
+    set(gparams "")
+    foreach(p ${HC_PARAMS})
+        list(APPEND gparams "-G${p}")
+    endforeach()
+
+    # Lint and synthesis commands are made by helios_rtl_targets(), in rtl/: a custom command's
+    # output is only visible to targets of the directory that declares it.
+    string(REPLACE ";" "," dirs_csv "${HC_DIRS}")
+    string(REPLACE ";" "," params_csv "${HC_PARAMS}")
+    set(synth 0)
+    if(NOT HC_PARAMS OR HC_SYNTH)
+        set(synth 1)
+    endif()
+    set_property(GLOBAL APPEND PROPERTY HELIOS_CORE_VARIANTS "${top}|${dirs_csv}|${params_csv}|${synth}")
+
+    if(HC_MODEL)
+        set(lib helios_model_${HC_MODEL})
+        add_library(${lib} STATIC)
+        verilate(${lib}
+            PREFIX ${HC_MODEL}
+            TOP_MODULE ${top}
+            TRACE_FST
+            SOURCES ${src}
+            VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique -O3 ${HELIOS_VLT}
+                           ${libs} ${gparams}
+            OPT_FAST -O2
+            DIRECTORY ${CMAKE_BINARY_DIR}/verilated/${HC_MODEL})
+        # The runtime comes from helios_verilator_rt instead.
+        get_target_property(model_sources ${lib} SOURCES)
+        list(FILTER model_sources EXCLUDE REGEX "^${VERILATOR_ROOT}/include/")
+        set_property(TARGET ${lib} PROPERTY SOURCES ${model_sources})
+        target_compile_options(${lib} PRIVATE -Wno-unused-parameter -Wno-unused-variable
+                                              -Wno-sign-compare)
+        target_link_libraries(${lib} PUBLIC helios_verilator_rt)
+    endif()
+endfunction()
+
+# After every area has registered its cores: one lint command per variant, one synthesis command
+# per synthesized variant and family, and the lint, synth_xc7 and synth_xc4v targets.
+function(helios_rtl_targets)
+    get_property(variants GLOBAL PROPERTY HELIOS_CORE_VARIANTS)
+    set(stamps "")
+    set(names "")
+    foreach(family ${HELIOS_SYNTH_FAMILIES})
+        set(stats_${family} "")
+    endforeach()
+    foreach(v ${variants})
+        string(REPLACE "|" ";" f "${v}")
+        list(GET f 0 top)
+        list(GET f 1 dirs_csv)
+        list(GET f 2 params_csv)
+        list(GET f 3 synth)
+        string(REPLACE "," ";" dirs "${dirs_csv}")
+        string(REPLACE "," ";" params "${params_csv}")
+        list(GET dirs 0 top_dir)
+        set(src "${HELIOS_RTL_DIR}/${top_dir}/${top}.v")
+        set(libs "")
+        set(deps "${HELIOS_VLT}")
+        foreach(d ${dirs})
+            list(APPEND libs -y ${HELIOS_RTL_DIR}/${d})
+            file(GLOB dir_sources CONFIGURE_DEPENDS ${HELIOS_RTL_DIR}/${d}/*.v
+                 ${HELIOS_RTL_DIR}/${d}/*.vh)
+            list(APPEND deps ${dir_sources})
+        endforeach()
+        set(gparams "")
+        foreach(p ${params})
+            list(APPEND gparams "-G${p}")
+        endforeach()
+        if(params)
+            string(REPLACE "=" "" pname "${params_csv}")
+            set(name "${top}.${pname}")
+        else()
+            set(name "${top}")
+        endif()
+
+        # Verilator -Wall, every warning an error (waivers live in rtl/lint.vlt).
+        set(stamp "${HELIOS_LINT_DIR}/${name}.verilator.ok")
+        add_custom_command(OUTPUT "${stamp}"
+            COMMAND verilator --lint-only -Wall ${HELIOS_VLT} ${libs} --top-module ${top}
+                    ${gparams} ${src}
+            COMMAND ${CMAKE_COMMAND} -E touch "${stamp}"
+            DEPENDS ${deps}
+            COMMENT "lint: verilator ${name}"
+            VERBATIM)
+        list(APPEND stamps "${stamp}")
+
+        # Yosys synth_xilinx; a latch left after it is an LDCE/LDPE primitive, and none is
+        # allowed. The xc7 run is part of lint.
+        if(synth)
+            set(ydirs "")
+            foreach(d ${dirs})
+                string(APPEND ydirs " -libdir ${HELIOS_RTL_DIR}/${d}")
+            endforeach()
+            set(chparams "")
+            foreach(p ${params})
+                string(REPLACE "=" " " pv "${p}")
+                string(APPEND chparams " -set ${pv}")
+            endforeach()
+            if(chparams)
+                set(chparams "; chparam${chparams} ${top}")
+            endif()
+            foreach(family ${HELIOS_SYNTH_FAMILIES})
+                set(out "${HELIOS_SYNTH_DIR}/${family}")
+                file(MAKE_DIRECTORY "${out}")
+                set(stat "${out}/${name}.stat")
+                add_custom_command(OUTPUT "${stat}"
+                    COMMAND ${HELIOS_YOSYS} -q -l "${out}/${name}.log" -p
+                        "read_verilog -I${HELIOS_RTL_DIR}/common ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
+                    DEPENDS ${deps}
+                    COMMENT "synth: yosys ${family} ${name}"
+                    VERBATIM)
+                list(APPEND stats_${family} "${stat}")
+            endforeach()
+            list(APPEND names "${name}")
+        endif()
+    endforeach()
+
+    # Every RTL file carries the house header and holds one module, named after the file.
+    set(style_stamp "${HELIOS_LINT_DIR}/style.ok")
+    file(GLOB_RECURSE rtl_files CONFIGURE_DEPENDS ${HELIOS_RTL_DIR}/*.v ${HELIOS_RTL_DIR}/*.vh)
+    add_custom_command(OUTPUT "${style_stamp}"
+        COMMAND ${HELIOS_ROOT}/scripts/rtl-style ${rtl_files}
+        COMMAND ${CMAKE_COMMAND} -E touch "${style_stamp}"
+        DEPENDS ${rtl_files} ${HELIOS_ROOT}/scripts/rtl-style
+        COMMENT "lint: RTL file headers"
+        VERBATIM)
+    add_custom_target(lint DEPENDS ${stamps} ${stats_xc7} "${style_stamp}")
+    foreach(family ${HELIOS_SYNTH_FAMILIES})
+        add_custom_target(synth_${family}
+            COMMAND ${HELIOS_ROOT}/scripts/synth-report ${family} ${HELIOS_SYNTH_DIR}/${family}
+                    ${names}
+            DEPENDS ${stats_${family}}
+            VERBATIM)
+    endforeach()
+endfunction()

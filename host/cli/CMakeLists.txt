@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: Apache-2.0
+# The user-facing command: build/helios.
+add_executable(helios
+    main.cpp
+    output_dir.cpp
+    harris_command.cpp
+    profile_command.cpp)
+target_link_libraries(helios PRIVATE helios_tb_harris helios_tb_color helios_model_Vharris_core
+    helios_model_Vrgb565_to_gray CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgproc
+    opencv_imgcodecs)
+set_target_properties(helios PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The command's own contract: good input works, bad input is one line and a non-zero exit.
+add_test(NAME helios_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:helios>
+    ${HELIOS_VECTORS_DIR})
+set_tests_properties(helios_cli PROPERTIES LABELS "harris;cli")

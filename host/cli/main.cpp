@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: Apache-2.0
+// The helios command: runs images through the co-simulated cores and reports what they did.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "harris_command.hpp"
+#include "profile_command.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{
+        "Helios Vision: the micro-UAV vision cores, co-simulated against their golden models"};
+    app.require_subcommand(1);
+
+    helios::app::HarrisOptions h;
+    CLI::App* harris = app.add_subcommand(
+        "harris", "one image through the verilated Harris core, checked bit for bit");
+    harris
+        ->add_option("image", h.image,
+                     "image file (any format OpenCV reads; color goes through RGB565-to-gray)")
+        ->required();
+    harris->add_option("--out", h.out, "output directory")->capture_default_str();
+    harris->add_option("--trace", h.trace, "write an FST waveform of the Harris core");
+    harris->add_option("--trace-from", h.trace_from, "first cycle in the trace");
+    harris->add_option("--trace-to", h.trace_to, "last cycle in the trace");
+    harris->add_option("--threshold", h.threshold, "strength threshold (threshold_i), 0..8191")
+        ->capture_default_str();
+    harris->add_flag("--nms", h.nms, "3x3 non-maximum suppression (nms_en_i)");
+    harris->add_option("--top", h.top, "features drawn on overlay.png")->capture_default_str();
+
+    helios::app::ProfileOptions p;
+    p.image = std::string(HELIOS_VECTORS_DIR) + "/aero1_640x480.png";
+    CLI::App* profile =
+        app.add_subcommand("profile", "cycles, latency and simulation speed of every core");
+    profile->add_option("--image", p.image, "640x480 image")->capture_default_str();
+    profile->add_option("--out", p.out, "output directory")->capture_default_str();
+    profile->add_option("--repeats", p.repeats, "wall-clock runs (best is reported)")
+        ->capture_default_str();
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        if (*harris) return helios::app::run_harris(h);
+        if (*profile) return helios::app::run_profile(p);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "helios: error: %s\n", e.what());
+        return 2;
+    }
+    return 2;
+}

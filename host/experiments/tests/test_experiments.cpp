@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: Apache-2.0
+// Controlled-motion experiments: motion design, rendering, metrics, front ends, and shortened
+// runs with accuracy bounds (ours against the thesis and both OpenCV pipelines).
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <numeric>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "helios/experiments/metrics.hpp"
+#include "helios/experiments/motion.hpp"
+#include "helios/experiments/pipelines.hpp"
+#include "helios/experiments/report.hpp"
+#include "helios/experiments/runner.hpp"
+#include "helios/experiments/scene.hpp"
+#include "helios/golden/tm.hpp"
+
+namespace hx = helios::experiments;
+namespace sw = helios::sw;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+const cv::Size kFrame{640, 480};
+const sw::Point2 kCentre{319.5, 239.5};
+
+cv::Mat load_source() {
+    const std::string path = std::string(HELIOS_OPENCV_SAMPLE_DATA) + "/aloeL.jpg";
+    cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    if (m.empty()) ADD_FAILURE() << "cannot read " << path << " (package opencv-doc)";
+    return m;
+}
+
+// Largest displacement of any frame pixel (the four corners bound it) under one step, split
+// into its horizontal and vertical parts.
+std::pair<double, double> max_corner_shift(const sw::Similarity& s) {
+    double mx = 0.0, my = 0.0;
+    for (const sw::Point2 p :
+         {sw::Point2{0, 0}, sw::Point2{639, 0}, sw::Point2{0, 479}, sw::Point2{639, 479}}) {
+        const sw::Point2 q = s.apply(p);
+        mx = std::max(mx, std::abs(q.x - p.x));
+        my = std::max(my, std::abs(q.y - p.y));
+    }
+    return {mx, my};
+}
+
+}  // namespace
+
+TEST(SpeedProfile, SumsToOneSymmetricWithSoftEnds) {
+    const auto w = hx::speed_profile(40);
+    ASSERT_EQ(w.size(), 40u);
+    EXPECT_NEAR(std::accumulate(w.begin(), w.end(), 0.0), 1.0, 1e-12);
+    for (std::size_t k = 0; k < w.size(); ++k) EXPECT_NEAR(w[k], w[w.size() - 1 - k], 1e-15);
+    const double peak = *std::max_element(w.begin(), w.end());
+    EXPECT_LT(w.front(), 0.05 * peak);  // starts almost at rest
+    // Mean over peak is 0.75 for 25 % ramps (the frame counts in motion.cpp rely on it).
+    EXPECT_NEAR((1.0 / 40.0) / peak, 0.75, 0.01);
+    const auto flat = hx::speed_profile(8, 0.0);
+    for (double v : flat) EXPECT_DOUBLE_EQ(v, 1.0 / 8.0);
+    EXPECT_TRUE(hx::speed_profile(0).empty());
+    EXPECT_THROW(hx::speed_profile(4, 0.6), std::invalid_argument);
+}
+
+TEST(Motion, LegsAddUpToTheThesisTotals) {
+    const auto check = [](const hx::Experiment& e, double truth) -> hx::Totals {
+        const hx::Motion m = hx::build_motion(kCentre, e.legs);
+        EXPECT_EQ(m.leg_ends.size(), e.legs.size());
+        sw::Similarity c;
+        std::vector<double> curve{hx::curve_value(e.quantity, c, kCentre)};
+        for (const auto& s : m.steps) {
+            c = s.compose(c);
+            curve.push_back(hx::curve_value(e.quantity, c, kCentre));
+        }
+        const hx::Totals t = hx::totals(curve, m.leg_ends);
+        EXPECT_NEAR(t.total, truth, 1e-9 * truth) << e.name;
+        EXPECT_NEAR(t.total, e.thesis_truth, 1e-9 * truth) << e.name;
+        // Every leg goes one way, so the frame-by-frame path is the same figure.
+        EXPECT_NEAR(t.path, t.total, 1e-9 * truth) << e.name;
+        return t;
+    };
+    EXPECT_NEAR(check(hx::thesis_rotation(), 636.0).net, 636.0, 1e-9);
+    const hx::Totals s = check(hx::thesis_scale(), 4.08);
+    EXPECT_NEAR(s.net, 1.36, 1e-12);  // 1 -> 2.36 -> 1 -> 2.36
+    EXPECT_NEAR(check(hx::thesis_translation(), 225.0).net, 0.0, 1e-9);
+}
+
+TEST(Motion, EveryStepStaysInsideTheTemplateMatchingSearchArea) {
+    // docs/tm.md: the zero-motion window is column 28..31 of 57 and row 12 of 25, so a match
+    // can be found for shifts of up to 25 px horizontally and 12 px vertically.
+    for (const hx::Experiment& e :
+         {hx::thesis_rotation(), hx::thesis_scale(), hx::thesis_translation(), hx::short_rotation(),
+          hx::short_scale(), hx::short_translation()}) {
+        double mx = 0.0, my = 0.0;
+        for (const auto& s : hx::build_motion(kCentre, e.legs).steps) {
+            const auto [x, y] = max_corner_shift(s);
+            mx = std::max(mx, x);
+            my = std::max(my, y);
+        }
+        std::cout << "[ MEASURED ] " << e.name << ": largest step " << mx << " px horizontally, "
+                  << my << " px vertically\n";
+        EXPECT_LE(mx, 25.0) << e.name;
+        EXPECT_LE(my, 11.0) << e.name;
+    }
+}
+
+TEST(Scene, NoFrameOfAnyExperimentShowsTheSourceBorder) {
+    const cv::Mat src = load_source();
+    ASSERT_FALSE(src.empty());
+    for (const hx::Experiment& e :
+         {hx::thesis_rotation(), hx::thesis_scale(), hx::thesis_translation()}) {
+        const hx::Scene scene(src, kFrame, e.view_scale);
+        sw::Similarity c;
+        std::size_t k = 0;
+        for (const auto& s : hx::build_motion(scene.frame_centre(), e.legs).steps) {
+            c = s.compose(c);
+            ++k;
+            ASSERT_TRUE(scene.covers(c)) << e.name << " frame " << k;
+        }
+    }
+    // And a pose that does show it is refused rather than rendered.
+    const hx::Scene scene(src, kFrame, 1.0);
+    EXPECT_FALSE(scene.covers(sw::Similarity::about(kCentre, 0.0, 0.5)));
+    EXPECT_THROW((void)scene.render(sw::Similarity{0.0, 1.0, 400.0, 0.0}), std::domain_error);
+}
+
+TEST(Scene, FramesAreTheSourceMovedByTheMotion) {
+    const cv::Mat src = load_source();
+    ASSERT_FALSE(src.empty());
+    const hx::Scene scene(src, kFrame, 1.0);
+    // 1282 x 1110 source: frame 0 is the centred crop at (321, 315), exactly (integer offset).
+    const cv::Mat f0 = scene.render(sw::Similarity::identity());
+    EXPECT_EQ(cv::norm(f0, src(cv::Rect(321, 315, 640, 480)), cv::NORM_INF), 0.0);
+    // A motion of (+7, -4) px moves the content right and up.
+    const cv::Mat f1 = scene.render(sw::Similarity{0.0, 1.0, 7.0, -4.0});
+    EXPECT_EQ(cv::norm(f1, src(cv::Rect(321 - 7, 315 + 4, 640, 480)), cv::NORM_INF), 0.0);
+    // The caller's image is copied, not shared.
+    cv::Mat mine = src.clone();
+    const hx::Scene s2(mine, kFrame, 1.0);
+    mine.setTo(0);
+    EXPECT_EQ(cv::norm(s2.render({}), f0, cv::NORM_INF), 0.0);
+}
+
+TEST(Metrics, LegTotalsNetAndPath) {
+    const std::vector<double> curve{0, 1, 3, 2.5, 3, 0};
+    const std::vector<std::size_t> legs{2, 5};
+    const hx::Totals t = hx::totals(curve, legs);
+    EXPECT_DOUBLE_EQ(t.total, 6.0);  // 0 -> 3, 3 -> 0
+    EXPECT_DOUBLE_EQ(t.net, 0.0);
+    EXPECT_DOUBLE_EQ(t.path, 7.0);  // the wobble in the second leg counts only here
+    EXPECT_THROW(hx::totals(curve, std::vector<std::size_t>{6}), std::out_of_range);
+    EXPECT_DOUBLE_EQ(hx::error_percent(98.0, 100.0), 2.0);
+    // A turn about the centre does not move the centre: no x translation.
+    const auto turn = sw::Similarity::about(kCentre, 30 * kDeg, 1.2);
+    EXPECT_NEAR(hx::curve_value(hx::Quantity::kTranslationX, turn, kCentre), 0.0, 1e-9);
+    EXPECT_NEAR(hx::curve_value(hx::Quantity::kRotation, turn, kCentre), 30.0, 1e-12);
+    EXPECT_DOUBLE_EQ(hx::curve_value(hx::Quantity::kScale, turn, kCentre), 1.2);
+}
+
+TEST(Pipelines, SimilarityFromOpenCvAffine) {
+    const sw::Similarity s{0.3, 1.1, 5.0, -2.0};
+    const double a = s.scale * std::cos(s.theta), b = s.scale * std::sin(s.theta);
+    const cv::Mat m = (cv::Mat_<double>(2, 3) << a, -b, s.tx, b, a, s.ty);
+    const auto r = hx::similarity_from_affine(m);
+    ASSERT_TRUE(r.has_value());
+    EXPECT_NEAR(r->theta, s.theta, 1e-12);
+    EXPECT_NEAR(r->scale, s.scale, 1e-12);
+    EXPECT_DOUBLE_EQ(r->tx, s.tx);
+    EXPECT_DOUBLE_EQ(r->ty, s.ty);
+    EXPECT_FALSE(hx::similarity_from_affine(cv::Mat()).has_value());
+}
+
+TEST(Pipelines, AnIntegerShiftIsFoundExactlyByEveryFrontEnd) {
+    const cv::Mat src = load_source();
+    ASSERT_FALSE(src.empty());
+    const hx::Scene scene(src, kFrame, 1.0);
+    const cv::Mat f0 = scene.render({}), f1 = scene.render(sw::Similarity{0.0, 1.0, 5.0, -3.0});
+    const hx::HeliosPairs hp = hx::helios_pairs(f0, f1);
+    ASSERT_GT(hp.pairs.size(), 300u);
+    EXPECT_EQ(hp.features, hp.pairs.size() + hp.dropped);
+    std::size_t exact = 0;
+    for (const auto& p : hp.pairs)
+        exact += (static_cast<int>(p.x2) - static_cast<int>(p.x) == 5 &&
+                  static_cast<int>(p.y2) - static_cast<int>(p.y) == -3);
+    EXPECT_GT(static_cast<double>(exact), 0.95 * static_cast<double>(hp.pairs.size()));
+    // The image centre's shift, the angle and the scale (tx, ty are the origin's, where a
+    // 1e-5 rad angle error already moves the answer by a hundredth of a pixel).
+    const auto expect_shift = [](const std::optional<sw::Similarity>& e, double tol,
+                                 const char* who) {
+        ASSERT_TRUE(e.has_value()) << who;
+        const sw::Point2 c = e->apply(kCentre);
+        EXPECT_NEAR(c.x - kCentre.x, 5.0, tol) << who;
+        EXPECT_NEAR(c.y - kCentre.y, -3.0, tol) << who;
+        EXPECT_NEAR(e->theta, 0.0, 1e-4) << who;
+        EXPECT_NEAR(e->scale, 1.0, 1e-4) << who;
+    };
+    expect_shift(sw::estimate_similarity_ransac(hp.pairs).estimate, 0.01, "ours");
+    const auto corners = hx::opencv_harris_corners(f0, static_cast<int>(hp.features));
+    EXPECT_EQ(corners.size(), hp.features);
+    expect_shift(hx::opencv_tm_step(f0, f1, corners).estimate, 0.01, "OpenCV TM");
+    // LK iterates to 0.01 px per feature and interpolates: close, not exact (0.013 px here).
+    expect_shift(hx::opencv_lk_step(f0, f1, corners).estimate, 0.03, "OpenCV LK");
+}
+
+// The shortened experiments (same per-frame speeds as the full ones, fewer frames): the
+// accumulated error of the total with both refinements must beat the thesis's figure by a wide
+// margin and both OpenCV pipelines where the full runs do (docs/estimation.md section 9).
+namespace {
+
+hx::ExperimentResult run_short(const hx::Experiment& e) {
+    const cv::Mat src = load_source();
+    if (src.empty()) return {};
+    hx::ExperimentResult r = hx::run_experiment(e, src);
+    hx::print_result_table(std::cout, r);
+    for (const auto& m : r.methods) {
+        ::testing::Test::RecordProperty(
+            std::string(hx::method_name(m.method)).substr(0, 40) + " error %",
+            std::to_string(m.error_pct));
+        EXPECT_EQ(m.unmeasured, 0u) << hx::method_name(m.method);
+    }
+    return r;
+}
+
+double err(const hx::ExperimentResult& r, hx::Method m) {
+    return r.at(m).error_pct;
+}
+
+}  // namespace
+
+TEST(ShortExperiment, Rotation) {
+    const hx::ExperimentResult r = run_short(hx::short_rotation());
+    ASSERT_EQ(r.frames, 67u);
+    EXPECT_NEAR(r.truth.total, 90.0, 1e-9);
+    EXPECT_LT(err(r, hx::Method::kBoth), 0.1);
+    EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kThesis));
+    EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
+    // Pyramidal LK is better here (0.011 % against 0.032 %): not asserted the other way round.
+    EXPECT_LT(err(r, hx::Method::kOpenCvLk), 0.1);
+}
+
+TEST(ShortExperiment, Scale) {
+    const hx::ExperimentResult r = run_short(hx::short_scale());
+    ASSERT_EQ(r.frames, 44u);
+    EXPECT_NEAR(r.truth.total, 1.0, 1e-9);
+    EXPECT_LT(err(r, hx::Method::kBoth), 0.2);
+    EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
+    EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));
+}
+
+TEST(ShortExperiment, Translation) {
+    const hx::ExperimentResult r = run_short(hx::short_translation());
+    ASSERT_EQ(r.frames, 50u);
+    EXPECT_NEAR(r.truth.total, 112.5, 1e-9);
+    EXPECT_LT(err(r, hx::Method::kBoth), 0.05);
+    // The integer pipelines lose about 2 %: every sub-pixel part of a step is rounded away.
+    EXPECT_GT(err(r, hx::Method::kThesis), 1.0);
+    EXPECT_GT(err(r, hx::Method::kOpenCvTm), 1.0);
+    EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kSubpixel));
+    EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
+    EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));
+}

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: Apache-2.0
+// RANSAC similarity-constrained homography over correlated feature pairs (thesis ch. 4).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "helios/formats/tm.hpp"
+#include "helios/sw/estimation/types.hpp"
+
+namespace helios::sw {
+
+enum class RansacStatus {
+    kOk,
+    kTooFewPairs,  // fewer than two pairs
+    kDegenerate,   // no sample had two distinct points (e.g. all pairs identical)
+    kNoConsensus,  // the best hypothesis had fewer than min_inliers votes
+};
+std::string_view to_string(RansacStatus s);
+
+enum class IterationMode {
+    kFixed,     // exactly `iterations` samples
+    kAdaptive,  // Hartley & Zisserman: stop once `confidence` of an outlier-free sample is reached
+};
+
+struct RansacConfig {
+    // A pair votes for a hypothesis S when |S(x, y) - (x2, y2)| <= inlier_threshold (pixels).
+    double inlier_threshold = 2.0;
+    IterationMode mode = IterationMode::kAdaptive;
+    int iterations = 500;       // kFixed: the samples drawn
+    int max_iterations = 2000;  // kAdaptive: the most samples drawn (OpenCV's default cap too)
+    double confidence = 0.99;
+    // Samples whose two points are closer than this (in either frame) are skipped: two points
+    // a pixel apart fix the angle to within tens of degrees, so they only waste a vote.
+    double min_pair_separation = 2.0;
+    // Votes needed for an estimate, capped at the number of pairs (two pairs give an exact,
+    // unverified estimate, which is what target mode relies on).
+    int min_inliers = 3;
+    // Parabola refinement of (x2, y2) from the SSD neighbours first (records only: point pairs
+    // are used as given).
+    bool subpixel = true;
+    bool refine_lsq = true;             // least-squares fit over the inliers after the vote
+    int refine_rounds = 3;              // refit / re-select inliers at most this many times
+    uint64_t seed = 0x48454c494f53ull;  // "HELIOS"
+};
+
+struct RansacResult {
+    RansacStatus status = RansacStatus::kTooFewPairs;
+    std::optional<Similarity> estimate;  // set iff status == kOk
+    Similarity two_point;                // the winning pair's exact solution (the thesis's answer)
+    std::array<std::size_t, 2> best_pair{0, 0};
+    std::size_t votes = 0;             // inliers of the winning pair's hypothesis
+    std::vector<std::size_t> inliers;  // inliers of `estimate` (after refinement)
+    int iterations = 0;                // samples drawn
+    int degenerate_samples = 0;        // of which skipped as degenerate
+    int required_iterations = 0;       // the count the winning vote count asks for (H&Z)
+    int best_iteration = 0;            // the sample (1-based) that won
+
+    bool ok() const { return status == RansacStatus::kOk; }
+};
+
+// Hartley & Zisserman eq. 4.18: N = log(1 - p) / log(1 - w^s), rounded up, at least 1.
+// w <= 0 gives INT32_MAX (never certain), w >= 1 gives 1.
+int ransac_iterations_needed(double confidence, double inlier_ratio, int sample_size = 2);
+
+// The same for the sampler used here, which draws two *distinct* pairs: the chance that both
+// are among `inliers` of `pairs` is m(m-1) / (n(n-1)), a little below w^2 (10 inliers in 100:
+// 0.0091, not 0.01, so 505 samples instead of 459). This is what kAdaptive uses.
+int ransac_iterations_needed(double confidence, std::size_t inliers, std::size_t pairs);
+
+// The template matcher's records: refined to sub-pixel positions if config.subpixel, then the
+// point-pair version. RansacResult::inliers index into `pairs` either way.
+RansacResult estimate_similarity_ransac(std::span<const formats::tm::Pair> pairs,
+                                        const RansacConfig& config = {});
+RansacResult estimate_similarity_ransac(std::span<const PointPair> pairs,
+                                        const RansacConfig& config = {});
+
+}  // namespace helios::sw

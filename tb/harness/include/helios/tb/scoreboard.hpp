@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: Apache-2.0
+// In-order comparison of a DUT's output stream against golden-model predictions.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "helios/tb/axis_signals.hpp"
+#include "helios/tb/format.hpp"
+
+namespace helios::tb {
+
+// x, y: the pixel the item belongs to, only for messages (-1 = not a pixel).
+struct Expected {
+    uint64_t data;
+    bool last = false;
+    bool user = false;
+    int x = -1;
+    int y = -1;
+};
+
+// Items are queued from the golden model and popped on each output handshake, so the check does
+// not depend on latency or stalls, only on order. The first mismatch (or unexpected extra item)
+// is recorded and checking stops: later differences are almost always a consequence of it.
+class Scoreboard {
+public:
+    // check_sideband=false compares data only (for streams whose last/user are not modelled).
+    explicit Scoreboard(std::string name, bool check_sideband = true);
+
+    void expect(const Expected& item);
+    // A raster frame with UG934 sideband: user on (0,0), last at x = width-1.
+    void expect_frame(const std::vector<uint64_t>& pixels, int width, int height);
+
+    void check(const Beat& actual, uint64_t cycle);
+    // For AxisSink::on_beat; the scoreboard must outlive the sink's last handshake.
+    std::function<void(const Beat&, uint64_t)> checker();
+
+    bool ok() const { return error_.empty(); }
+    bool done() const { return queue_.empty(); }  // nothing pending
+    bool passed() const { return ok() && done(); }
+    size_t matched() const { return matched_; }
+    size_t pending() const { return queue_.size(); }
+    const std::string& error() const { return error_; }
+    // The error if any, else what is still pending (with the first missing item), else "ok".
+    std::string summary() const;
+    const std::string& name() const { return name_; }
+
+private:
+    std::string describe(const Expected& e) const;
+
+    std::string name_;
+    bool check_sideband_;
+    std::deque<Expected> queue_;
+    size_t matched_ = 0;
+    std::string error_;
+};
+
+}  // namespace helios::tb
