@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "helios/formats/color.hpp"
+#include "helios/formats/framing.hpp"
 #include "helios/formats/harris.hpp"
 #include "helios/formats/tm.hpp"
 
@@ -44,6 +45,11 @@ struct Section {
 std::vector<Section> sections() {
     using namespace hf;
     return {
+        {"frame_err_o of every raster framer: sticky stream-error flags (docs/framing.md)",
+         {word("FRAME_ERR", framing::kErrBits), field<framing::ErrSofEarly>("FRAME_ERR_SOF_EARLY"),
+          field<framing::ErrEolEarly>("FRAME_ERR_EOL_EARLY"),
+          field<framing::ErrEolLate>("FRAME_ERR_EOL_LATE"),
+          field<framing::ErrSofLate>("FRAME_ERR_SOF_LATE"), field<framing::ErrSize>("FRAME_ERR_SIZE")}},
         {"harris_core m_axis_feat: {strength, x, y}, then the marker {0, count} "
          "(docs/harris.md section 2); m_axis_strength: {0, strength}",
          {word("HARRIS_FEAT", harris::kWordBits), field<harris::FeatY>("HARRIS_FEAT_Y"),

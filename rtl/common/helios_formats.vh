@@ -4,6 +4,19 @@
 // `include inside a module body (no include guard: each module needs its own copy).
 // A field NAME is word[NAME_LSB +: NAME_W]; a word NAME has NAME_W bits.
 
+// frame_err_o of every raster framer: sticky stream-error flags (docs/framing.md)
+localparam integer FRAME_ERR_W = 5;
+localparam integer FRAME_ERR_SOF_EARLY_LSB = 0;
+localparam integer FRAME_ERR_SOF_EARLY_W = 1;
+localparam integer FRAME_ERR_EOL_EARLY_LSB = 1;
+localparam integer FRAME_ERR_EOL_EARLY_W = 1;
+localparam integer FRAME_ERR_EOL_LATE_LSB = 2;
+localparam integer FRAME_ERR_EOL_LATE_W = 1;
+localparam integer FRAME_ERR_SOF_LATE_LSB = 3;
+localparam integer FRAME_ERR_SOF_LATE_W = 1;
+localparam integer FRAME_ERR_SIZE_LSB = 4;
+localparam integer FRAME_ERR_SIZE_W = 1;
+
 // harris_core m_axis_feat: {strength, x, y}, then the marker {0, count} (docs/harris.md section 2); m_axis_strength: {0, strength}
 localparam integer HARRIS_FEAT_W = 32;
 localparam integer HARRIS_FEAT_Y_LSB = 0;

@@ -20,6 +20,7 @@ struct StreakFrame {
     bool dropped = false;  // the hardware lost some of them (overflow)
     // Every record of the frame arrived: count == streaks.size() and nothing dropped.
     bool complete() const { return !dropped && count == streaks.size(); }
+    friend bool operator==(const StreakFrame&, const StreakFrame&) = default;
 };
 
 // A word and whether it was the end of a frame (tlast).

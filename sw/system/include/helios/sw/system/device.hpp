@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: Apache-2.0
+// The vision hardware as the on-board software sees it: settings in, one camera frame, its results
+// out.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "helios/formats/feature.hpp"
+#include "helios/formats/tm.hpp"
+#include "helios/sw/color/streak.hpp"
+
+namespace helios::sw::system {
+
+// Which consumer of the Harris list reaches software (thesis 3.4: the priority queue came
+// first, the template matcher replaced it for hover).
+enum class FeatureSource { kTemplateMatch, kPriorityQueue };
+
+// One colour's box in HSV, bounds inclusive; h_lo > h_hi wraps through hue 0 (docs/color.md).
+struct HsvBox {
+    bool enable = false;
+    uint8_t h_lo = 0, h_hi = 179;
+    uint8_t s_lo = 0, s_hi = 255;
+    uint8_t v_lo = 0, v_hi = 255;
+    friend bool operator==(const HsvBox&, const HsvBox&) = default;
+};
+
+// The thesis's two target dots: red (colour 0) and cyan (colour 1).
+inline constexpr HsvBox kRedBox{true, 170, 10, 120, 255, 80, 255};
+inline constexpr HsvBox kCyanBox{true, 80, 100, 120, 255, 80, 255};
+
+// Every run-time setting of the vision hardware (docs/registers.md gives each its register).
+// The defaults reproduce the thesis.
+struct Settings {
+    int width = 640;  // frame size, sampled by every core with a frame's first pixel
+    int height = 480;
+    uint16_t harris_threshold = 0;  // features need strength > threshold (0..8191)
+    bool harris_nms = true;
+    FeatureSource features = FeatureSource::kTemplateMatch;
+    uint32_t pq_min_dist = 12;  // priority queue: minimum Manhattan distance
+    int search_dx = 0;          // template matcher: search-centre offset (feature prediction)
+    int search_dy = 0;
+    bool color_enable = true;  // the colour path (HSV, thresholds, streaks)
+    std::array<HsvBox, 2> colors{kRedBox, kCyanBox};
+    friend bool operator==(const Settings&, const Settings&) = default;
+};
+
+// The template matcher's list of one frame pair.
+struct PairList {
+    std::vector<formats::tm::Pair> pairs;
+    uint32_t dropped = 0;  // features whose template or search area left the image
+    friend bool operator==(const PairList&, const PairList&) = default;
+};
+
+// Sticky error flags and counters as software reads them after a frame.
+struct Status {
+    uint8_t harris_frame_err = 0;  // helios::formats::framing bits
+    uint8_t tm_frame_err = 0;
+    uint8_t streak_frame_err = 0;
+    uint32_t tm_overflow = 0;     // features lost to the template matcher's full FIFO
+    uint32_t streak_dropped = 0;  // streak words lost to a full FIFO
+    friend bool operator==(const Status&, const Status&) = default;
+};
+
+// What the hardware delivered for camera frame `index` (0-based).
+struct HardwareFrame {
+    uint64_t index = 0;
+    uint32_t features = 0;          // Harris features of this frame
+    std::optional<PairList> pairs;  // frame index-1's features matched in this frame
+    std::optional<std::vector<formats::Feature>> list;  // the priority queue's list of this frame
+    std::optional<color::StreakFrame> streaks;          // this frame's streaks
+    Status status;
+    uint64_t cycles = 0;  // co-simulation: clock cycles the frame took (0 for a model)
+};
+
+// A back end: the verilated system top driven through its registers (tb/system), or the
+// golden models (golden/system). The on-board main loop is written against this alone.
+class Device {
+public:
+    virtual ~Device() = default;
+    virtual std::string name() const = 0;
+    // Takes effect from the next frame processed.
+    virtual void configure(const Settings& settings) = 0;
+    // One camera frame (RGB565, raster order, settings.width x settings.height): the hardware
+    // processes it and software collects what its interrupts announced.
+    virtual HardwareFrame process(std::span<const uint16_t> rgb565) = 0;
+    // The autopilot's serial line: bytes handed to the transmitter, and what arrived at the
+    // other end since the last call.
+    virtual void send_link(std::span<const uint8_t> bytes) = 0;
+    virtual std::vector<uint8_t> received_link() = 0;
+};
+
+}  // namespace helios::sw::system
