@@ -141,8 +141,10 @@ function(helios_rtl_targets)
         # allowed. The xc7 run is part of lint.
         if(synth)
             set(ydirs "")
+            set(incs "")
             foreach(d ${dirs})
                 string(APPEND ydirs " -libdir ${HELIOS_RTL_DIR}/${d}")
+                string(APPEND incs " -I${HELIOS_RTL_DIR}/${d}")
             endforeach()
             set(chparams "")
             foreach(p ${params})
@@ -158,7 +160,7 @@ function(helios_rtl_targets)
                 set(stat "${out}/${name}.stat")
                 add_custom_command(OUTPUT "${stat}"
                     COMMAND ${HELIOS_YOSYS} -q -l "${out}/${name}.log" -p
-                        "read_verilog -I${HELIOS_RTL_DIR}/common ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
+                        "read_verilog${incs} ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
                     DEPENDS ${deps}
                     COMMENT "synth: yosys ${family} ${name}"
                     VERBATIM)

@@ -5,17 +5,17 @@ add_library(helios_formats INTERFACE)
 target_include_directories(helios_formats INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(helios_formats INTERFACE cxx_std_20)
 
-set(HELIOS_FORMATS_VH "${HELIOS_ROOT}/rtl/common/helios_formats.vh")
-add_executable(helios_gen_formats_vh tools/gen_formats_vh.cpp)
-target_link_libraries(helios_gen_formats_vh PRIVATE helios_formats)
-# Rewrites the RTL include after a change to a format.
-add_custom_target(formats-vh
-    COMMAND helios_gen_formats_vh --write ${HELIOS_FORMATS_VH}
-    COMMENT "formats: writing rtl/common/helios_formats.vh"
+# rtl/common/helios_formats.vh, rtl/system/helios_regs.vh and docs/registers.md are generated
+# from these headers and committed; the test fails when they drift apart.
+add_executable(helios_gen_formats tools/gen_formats.cpp)
+target_link_libraries(helios_gen_formats PRIVATE helios_formats)
+add_custom_target(formats-generated
+    COMMAND helios_gen_formats --write ${HELIOS_ROOT}
+    COMMENT "formats: writing the RTL includes and docs/registers.md"
     VERBATIM)
-add_test(NAME formats.VerilogIncludeMatchesDefinitions
-    COMMAND helios_gen_formats_vh --check ${HELIOS_FORMATS_VH})
-set_tests_properties(formats.VerilogIncludeMatchesDefinitions PROPERTIES LABELS formats)
+add_test(NAME formats.GeneratedFilesMatchDefinitions
+    COMMAND helios_gen_formats --check ${HELIOS_ROOT})
+set_tests_properties(formats.GeneratedFilesMatchDefinitions PROPERTIES LABELS formats)
 
 add_executable(test_formats tests/test_formats.cpp)
 target_link_libraries(test_formats PRIVATE helios_formats GTest::gtest_main)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Word formats that cross a core boundary, as localparams: generated from formats/ by helios_gen_formats_vh, do not edit.
+// Word formats that cross a core boundary, as localparams: generated from formats/ by helios_gen_formats, do not edit.
 //
 // `include inside a module body (no include guard: each module needs its own copy).
 // A field NAME is word[NAME_LSB +: NAME_W]; a word NAME has NAME_W bits.

@@ -43,6 +43,13 @@ module tm_core #(
   output wire [31:0] sram_wdata_o,
   input  wire [31:0] sram_rdata_i,
 
+  // A second writer of the SRAM (the system top's result write-back), served after the image
+  // writes and before the dispatcher's reads; tie aux_wr_valid_i low when unused.
+  input  wire        aux_wr_valid_i,
+  output wire        aux_wr_ready_o,
+  input  wire [19:0] aux_wr_addr_i,
+  input  wire [31:0] aux_wr_data_i,
+
   input  wire [10:0] width_i,              // image size, sampled with its first pixel
   input  wire [9:0]  height_i,
   input  wire [10:0] search_dx_i,          // signed offset of the search centre, per feature
@@ -137,6 +144,10 @@ module tm_core #(
     .wr_ready_o  (wr_ready),
     .wr_addr_i   (wr_addr),
     .wr_data_i   (wr_data),
+    .aux_wr_valid_i(aux_wr_valid_i),
+    .aux_wr_ready_o(aux_wr_ready_o),
+    .aux_wr_addr_i (aux_wr_addr_i),
+    .aux_wr_data_i (aux_wr_data_i),
     .rd_valid_i  (rd_valid),
     .rd_ready_o  (rd_ready),
     .rd_addr_i   (rd_addr),

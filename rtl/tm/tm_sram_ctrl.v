@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// SRAM controller of the template matcher: image writes and dispatcher reads onto one pipelined 32-bit SRAM port.
+// SRAM controller of the template matcher: image writes, result writes and dispatcher reads onto one pipelined 32-bit SRAM port.
 `default_nettype none
 
 // One request per clock reaches the SRAM, so its full bandwidth is available (thesis 3.4.2):
 // the latency is hidden by carrying each read's tag down a pipeline as long as the SRAM's,
 // so reads never wait for one another. Writes win the port: the image writer is fed by the
-// camera and holds at most one word, while the dispatcher can wait a cycle. The SRAM port is
-// registered so the board's pad timing does not depend on the clients' logic.
+// camera and holds at most one word, so it always goes first; the auxiliary writer (the system
+// top's result write-back) goes next, and the dispatcher, which can wait a cycle, last. The
+// SRAM port is registered so the board's pad timing does not depend on the clients' logic.
 module tm_sram_ctrl #(
   parameter integer ADDR_W   = 20, // SRAM word address bits (20: 4 MiB of 32-bit words)
   parameter integer TAG_W    = 14, // bits of the read tag returned with the data
@@ -20,6 +21,12 @@ module tm_sram_ctrl #(
   output wire              wr_ready_o,
   input  wire [ADDR_W-1:0] wr_addr_i,
   input  wire [31:0]       wr_data_i,
+
+  // Auxiliary write client (result write-back); tie aux_wr_valid_i low when unused.
+  input  wire              aux_wr_valid_i,
+  output wire              aux_wr_ready_o,
+  input  wire [ADDR_W-1:0] aux_wr_addr_i,
+  input  wire [31:0]       aux_wr_data_i,
 
   // Read client (dispatcher); the data returns with the tag, in request order.
   input  wire              rd_valid_i,
@@ -44,8 +51,9 @@ module tm_sram_ctrl #(
     end
   endgenerate
 
-  wire do_wr = wr_valid_i;
-  wire do_rd = rd_valid_i && !wr_valid_i;
+  wire do_wr  = wr_valid_i;
+  wire do_aux = aux_wr_valid_i && !wr_valid_i;
+  wire do_rd  = rd_valid_i && !wr_valid_i && !aux_wr_valid_i;
 
   reg              rd_q;
   reg              wr_q;
@@ -71,15 +79,15 @@ module tm_sram_ctrl #(
       out_valid_q  <= 1'b0;
     end else begin
       rd_q         <= do_rd;
-      wr_q         <= do_wr;
+      wr_q         <= do_wr || do_aux;
       pipe_valid_q <= {pipe_valid_q[SRAM_LAT-1:0], rd_q};
       out_valid_q  <= pipe_valid_q[SRAM_LAT-1];
     end
   end
 
   always @(posedge clk) begin
-    addr_q        <= do_wr ? wr_addr_i : rd_addr_i;
-    wdata_q       <= wr_data_i;
+    addr_q        <= do_wr ? wr_addr_i : (do_aux ? aux_wr_addr_i : rd_addr_i);
+    wdata_q       <= do_wr ? wr_data_i : aux_wr_data_i;
     tag_q         <= rd_tag_i;
     pipe_tag_q[0] <= tag_q;
     for (k = 1; k <= SRAM_LAT; k = k + 1) pipe_tag_q[k] <= pipe_tag_q[k-1];
@@ -88,7 +96,8 @@ module tm_sram_ctrl #(
   end
 
   assign wr_ready_o   = 1'b1;
-  assign rd_ready_o   = !wr_valid_i;
+  assign aux_wr_ready_o = !wr_valid_i;
+  assign rd_ready_o   = !wr_valid_i && !aux_wr_valid_i;
   assign rd_valid_o   = out_valid_q;
   assign rd_data_o    = out_data_q;
   assign rd_tag_o     = out_tag_q;

@@ -110,6 +110,7 @@ public:
         d.search_dx_i = 0;
         d.search_dy_i = 0;
         d.err_clear_i = 0;
+        d.aux_wr_valid_i = 0;  // no result write-back outside the system top
         pairs_.on_beat = [this](const Beat& b, uint64_t c) {
             sb_.check(b, c);
             if (b.last)

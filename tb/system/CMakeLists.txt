@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: Apache-2.0
+# The system top: its register bus, interrupts and SRAM write-back tested from the register
+# map's own table, and the RTL back end of the on-board software (helios_tb_system).
+add_library(helios_tb_system STATIC src/rtl_device.cpp)
+target_include_directories(helios_tb_system PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(helios_tb_system PUBLIC helios_tb helios_sw_system PRIVATE helios_tb_tm
+    helios_model_Vhelios_top)
+
+add_executable(test_system_rtl tests/test_registers.cpp)
+target_link_libraries(test_system_rtl PRIVATE helios_tb_system helios_tb_tm helios_tb_gtest
+    helios_model_Vhelios_top)
+gtest_discover_tests(test_system_rtl NO_PRETTY_VALUES PROPERTIES LABELS system DISCOVERY_TIMEOUT 60)
