@@ -160,7 +160,7 @@ function(helios_rtl_targets)
                 set(stat "${out}/${name}.stat")
                 add_custom_command(OUTPUT "${stat}"
                     COMMAND ${HELIOS_YOSYS} -q -l "${out}/${name}.log" -p
-                        "read_verilog${incs} ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
+                        "verilog_defaults -add${incs}; read_verilog ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
                     DEPENDS ${deps}
                     COMMENT "synth: yosys ${family} ${name}"
                     VERBATIM)
