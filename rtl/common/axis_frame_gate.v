@@ -7,8 +7,11 @@
 // rate and never reaches the output. The decision for a tuser beat that waits for m_axis_tready
 // is frozen when it is first presented, so en_i changing under a stalled beat cannot withdraw
 // it (AXI4-Stream). sof_o marks the tuser handshake, for a caller that pops en_i from a queue.
+// With PASS_LAST a swallowed frame still passes its tlast beats: a consumer that counts frames
+// by their end-of-frame markers then sees every frame, the swallowed ones empty.
 module axis_frame_gate #(
-  parameter integer DATA_W = 8 // tdata bits, 1..64
+  parameter integer DATA_W    = 8, // tdata bits, 1..64
+  parameter integer PASS_LAST = 0  // 1: tlast beats pass whatever the decision
 ) (
   input  wire              clk,
   input  wire              rst,
@@ -34,6 +37,9 @@ module axis_frame_gate #(
     if (DATA_W < 1 || DATA_W > 64) begin : gen_bad_width
       $error("axis_frame_gate: DATA_W must be in 1..64");
     end
+    if (PASS_LAST != 0 && PASS_LAST != 1) begin : gen_bad_pass_last
+      $error("axis_frame_gate: PASS_LAST must be 0 or 1");
+    end
   endgenerate
 
   reg pass_q, pass_d;       // decision for the frame in progress
@@ -42,6 +48,7 @@ module axis_frame_gate #(
 
   wire sof_beat = s_axis_tvalid && s_axis_tuser;
   wire pass     = sof_beat ? (held_q ? held_pass_q : en_i) : pass_q;
+  wire through  = pass || ((PASS_LAST != 0) && s_axis_tlast);
   wire hs       = s_axis_tvalid && s_axis_tready;
 
   always @(*) begin
@@ -69,8 +76,8 @@ module axis_frame_gate #(
     end
   end
 
-  assign m_axis_tvalid = s_axis_tvalid && pass;
-  assign s_axis_tready = pass ? m_axis_tready : 1'b1;
+  assign m_axis_tvalid = s_axis_tvalid && through;
+  assign s_axis_tready = through ? m_axis_tready : 1'b1;
   assign m_axis_tdata  = s_axis_tdata;
   assign m_axis_tlast  = s_axis_tlast;
   assign m_axis_tuser  = s_axis_tuser;

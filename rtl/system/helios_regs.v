@@ -72,6 +72,7 @@ module helios_regs #(
   input  wire [18:0]         pairs_dropped_i,
   input  wire [19:0]         pairs_addr_i,
   input  wire [18:0]         pairs_lost_i,
+  input  wire [31:0]         pairs_frame_i,
   input  wire [4:0]          err_harris_i,
   input  wire [5:0]          err_tm_i,
   input  wire [4:0]          err_streak_i,
@@ -432,6 +433,7 @@ module helios_regs #(
         REG_PAIRS_DROPPED:    rd_data = {13'd0, pairs_dropped_i};
         REG_PAIRS_ADDR:       rd_data = {12'd0, pairs_addr_i};
         REG_PAIRS_LOST:       rd_data = {13'd0, pairs_lost_i};
+        REG_PAIRS_FRAME:      rd_data = pairs_frame_i;
         REG_ERR_HARRIS:       rd_data = {27'd0, err_harris_i};
         REG_ERR_TM:           rd_data = {26'd0, err_tm_i};
         REG_ERR_STREAK:       rd_data = {27'd0, err_streak_i};
@@ -484,7 +486,8 @@ module helios_regs #(
         REG_ID, REG_VERSION, REG_BUILD, REG_MAX_SIZE, REG_CONTROL, REG_STATUS, REG_FRAME_WIDTH,
         REG_FRAME_HEIGHT, REG_IRQ_STATUS, REG_IRQ_ENABLE, REG_HARRIS_THRESHOLD, REG_HARRIS_NMS,
         REG_HARRIS_FEATURES, REG_PQ_MIN_DIST, REG_TM_SEARCH_DX, REG_TM_SEARCH_DY,
-        REG_PAIRS_COUNT, REG_PAIRS_DROPPED, REG_PAIRS_ADDR, REG_PAIRS_LOST, REG_ERR_HARRIS,
+        REG_PAIRS_COUNT, REG_PAIRS_DROPPED, REG_PAIRS_ADDR, REG_PAIRS_LOST, REG_PAIRS_FRAME,
+        REG_ERR_HARRIS,
         REG_ERR_TM, REG_ERR_STREAK, REG_ERR_PQ, REG_ERR_CLEAR, REG_CNT_FRAMES,
         REG_CNT_FEATURES, REG_CNT_PAIRS, REG_CNT_TM_DROPPED, REG_CNT_TM_OVERFLOW,
         REG_CNT_STREAKS, REG_CNT_STREAK_DROPPED, REG_CNT_CAM_STALL, REG_CNT_CLEAR,

@@ -190,6 +190,12 @@ localparam integer REG_PAIRS_LOST_COUNT_LSB = 0;
 localparam integer REG_PAIRS_LOST_COUNT_W = 19;
 localparam [18:0] REG_PAIRS_LOST_COUNT_RST = 19'd0;
 
+// PAIRS_FRAME (RO): last pair list
+localparam integer REG_PAIRS_FRAME = 'h68;
+localparam integer REG_PAIRS_FRAME_LISTS_LSB = 0;
+localparam integer REG_PAIRS_FRAME_LISTS_W = 32;
+localparam [31:0] REG_PAIRS_FRAME_LISTS_RST = 32'd0;
+
 // COLOR0_H (RW): color box: hue and enable
 localparam integer REG_COLOR_H = 'h80;
 localparam integer REG_COLOR_H_H_LO_LSB = 0;

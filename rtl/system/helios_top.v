@@ -108,6 +108,7 @@ module helios_top #(
   reg  [18:0] harris_features_q;
   wire [18:0] pairs_count, pairs_dropped, pairs_lost;
   wire [19:0] pairs_addr;
+  wire [31:0] pairs_frame;
   wire        pair_stored;
   wire [4:0]  err_harris, err_streak;
   wire [5:0]  err_tm;
@@ -188,6 +189,7 @@ module helios_top #(
     .pairs_dropped_i   (pairs_dropped),
     .pairs_addr_i      (pairs_addr),
     .pairs_lost_i      (pairs_lost),
+    .pairs_frame_i     (pairs_frame),
     .err_harris_i      (err_harris),
     .err_tm_i          (err_tm),
     .err_streak_i      (err_streak),
@@ -226,7 +228,7 @@ module helios_top #(
   // ---- Per-frame decisions --------------------------------------------------------------------
   // What the mode lets run, combined with each core's enable.
   wire harris_run = harris_en && (mode != REG_MODE_TARGET[1:0]);
-  wire tm_run     = harris_run && tm_en;
+  wire tm_run     = harris_run && tm_en;   // the matcher's features; it always takes images
   wire pq_run     = harris_run && pq_en;
   wire color_run  = color_en && (mode != REG_MODE_HOVER[1:0]);
 
@@ -310,28 +312,13 @@ module helios_top #(
     .pass_o       (fp_pass)
   );
 
-  // Each frame Harris takes leaves its decision for the matcher and the queue here; the image
-  // side of the matcher and the feature consumers each take it when their copy of that frame
-  // starts. Four frames can be in flight between the camera and Harris's last feature word.
+  // Each frame Harris takes leaves its decision for the matcher and the queue here; the two
+  // feature consumers take it with that frame's first feature word. Four frames can be in
+  // flight between the camera and Harris's last feature word.
   wire fp_pass_sof = fp_sof && fp_pass;
-  wire tm_pix_dec, feat_tm_dec, feat_pq_dec;
-  wire tm_pix_pop, feat_pop;
-  wire tm_pix_empty, feat_empty;
-
-  sync_fifo #(
-    .DATA_W    (1),
-    .DEPTH_LOG2(2)
-  ) u_tm_pix_decisions (
-    .clk      (clk),
-    .rst      (core_rst),
-    .wr_en_i  (fp_pass_sof),
-    .wr_data_i(tm_run),
-    .rd_en_i  (tm_pix_pop),
-    .rd_data_o(tm_pix_dec),
-    .empty_o  (tm_pix_empty),
-    .full_o   (),
-    .level_o  ()
-  );
+  wire feat_tm_dec, feat_pq_dec;
+  wire feat_pop;
+  wire feat_empty;
 
   sync_fifo #(
     .DATA_W    (2),
@@ -481,7 +468,8 @@ module helios_top #(
   wire        tm_feat_valid, tm_feat_ready, tm_feat_last, tm_feat_user;
 
   axis_frame_gate #(
-    .DATA_W(32)
+    .DATA_W   (32),
+    .PASS_LAST(1)
   ) u_tm_feat_gate (
     .clk          (clk),
     .rst          (core_rst),
@@ -523,32 +511,11 @@ module helios_top #(
     .pass_o       ()
   );
 
-  // ---- Template matcher, its image side gated like its features --------------------------------
-  wire [7:0] tm_pix_data;
-  wire       tm_pix_valid, tm_pix_ready, tm_pix_last, tm_pix_user;
-  wire       tm_pix_sof;
-
-  axis_frame_gate #(
-    .DATA_W(8)
-  ) u_tm_pix_gate (
-    .clk          (clk),
-    .rst          (core_rst),
-    .s_axis_tdata (gray_fork_data),
-    .s_axis_tvalid(gray_fork_valid[1]),
-    .s_axis_tready(gray_fork_ready[1]),
-    .s_axis_tlast (gray_fork_last),
-    .s_axis_tuser (gray_fork_user),
-    .m_axis_tdata (tm_pix_data),
-    .m_axis_tvalid(tm_pix_valid),
-    .m_axis_tready(tm_pix_ready),
-    .m_axis_tlast (tm_pix_last),
-    .m_axis_tuser (tm_pix_user),
-    .en_i         (tm_pix_dec && !tm_pix_empty),
-    .sof_o        (tm_pix_sof),
-    .pass_o       ()
-  );
-
-  assign tm_pix_pop = tm_pix_sof;
+  // ---- Template matcher ---------------------------------------------------------------------
+  // The matcher takes every image Harris takes and every frame's end-of-frame marker; a frame
+  // whose features it is not to match reaches it as an empty list (u_tm_feat_gate passes the
+  // marker). So its n-th feature frame is always camera frame n's, pairs always join
+  // consecutive camera frames, and PAIRS_FRAME counts camera frames.
 
   wire [63:0] pair_data;
   wire        pair_valid, pair_ready, pair_last, pair_user;
@@ -566,11 +533,11 @@ module helios_top #(
   ) u_tm (
     .clk               (clk),
     .rst               (core_rst),
-    .s_axis_pix_tdata  (tm_pix_data),
-    .s_axis_pix_tvalid (tm_pix_valid),
-    .s_axis_pix_tready (tm_pix_ready),
-    .s_axis_pix_tlast  (tm_pix_last),
-    .s_axis_pix_tuser  (tm_pix_user),
+    .s_axis_pix_tdata  (gray_fork_data),
+    .s_axis_pix_tvalid (gray_fork_valid[1]),
+    .s_axis_pix_tready (gray_fork_ready[1]),
+    .s_axis_pix_tlast  (gray_fork_last),
+    .s_axis_pix_tuser  (gray_fork_user),
     .s_axis_feat_tdata (tm_feat_data),
     .s_axis_feat_tvalid(tm_feat_valid),
     .s_axis_feat_tready(tm_feat_ready),
@@ -623,7 +590,8 @@ module helios_top #(
     .list_pairs_o  (pairs_count),
     .list_dropped_o(pairs_dropped),
     .list_lost_o   (pairs_lost),
-    .list_addr_o   (pairs_addr)
+    .list_addr_o   (pairs_addr),
+    .lists_o       (pairs_frame)
   );
 
   // The dropped count reaches the counter when the list is announced.

@@ -30,7 +30,8 @@ module pair_writer (
   output wire [18:0] list_pairs_o,   // figures of the last complete list, held until the next
   output wire [18:0] list_dropped_o,
   output wire [18:0] list_lost_o,
-  output wire [19:0] list_addr_o
+  output wire [19:0] list_addr_o,
+  output wire [31:0] lists_o         // lists completed since reset (saturating)
 );
 
   `include "helios_formats.vh"
@@ -57,6 +58,7 @@ module pair_writer (
   reg [18:0] out_dropped_q, out_dropped_d;
   reg [18:0] out_lost_q, out_lost_d;
   reg [19:0] out_addr_q, out_addr_d;
+  reg [31:0] lists_q, lists_d;
 
   wire [19:0] bank_base = bank_q ? BANK0 + BANK_WORDS : BANK0;
   wire        wr_free   = !wr_valid_q || wr_ready_i;
@@ -83,8 +85,10 @@ module pair_writer (
     out_dropped_d = out_dropped_q;
     out_lost_d    = out_lost_q;
     out_addr_d    = out_addr_q;
+    lists_d       = lists_q;
 
     if (take && s_axis_tlast) begin
+      if (lists_q != 32'hFFFFFFFF) lists_d = lists_q + 32'd1;
       // The list is complete: every word has gone to the controller.
       done_d        = 1'b1;
       out_pairs_d   = m_pairs;
@@ -142,6 +146,7 @@ module pair_writer (
       out_dropped_q <= 19'd0;
       out_lost_q    <= 19'd0;
       out_addr_q    <= 20'd0;
+      lists_q       <= 32'd0;
     end else begin
       bank_q        <= bank_d;
       addr_q        <= addr_d;
@@ -157,6 +162,7 @@ module pair_writer (
       out_dropped_q <= out_dropped_d;
       out_lost_q    <= out_lost_d;
       out_addr_q    <= out_addr_d;
+      lists_q       <= lists_d;
     end
   end
 
@@ -176,6 +182,7 @@ module pair_writer (
   assign list_dropped_o = out_dropped_q;
   assign list_lost_o    = out_lost_q;
   assign list_addr_o    = out_addr_q;
+  assign lists_o        = lists_q;
 
   wire unused_in = s_axis_tuser;
 

@@ -72,7 +72,6 @@ struct RtlDevice::Impl {
     UartMonitor uart;
     std::optional<Settings> written;  // what the registers hold
     uint64_t frames = 0;
-    uint64_t tm_frames = 0;  // frames the template matcher has received
     uint64_t reads = 0;
 };
 
@@ -144,12 +143,12 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
 
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
-    bool want_pairs = tm && d.tm_frames > 0;
+    // The matcher sees every frame (docs/system.md): list n matches frame n-1 into frame n.
+    bool want_pairs = tm && k > 0;
     bool want_list = !tm;
     bool want_streaks = s.color_enable;
     bool want_features = true;
     bool want_frame = true;
-    if (tm) ++d.tm_frames;
 
     HardwareFrame out;
     out.index = k;
@@ -172,7 +171,8 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
             out.features = d.read(hr::kHarrisFeatures);
             want_features = false;
         }
-        if (hr::IrqPairsDone::get(cause)) {
+        // A list of an earlier frame (one the priority queue served) is not this frame's.
+        if (hr::IrqPairsDone::get(cause) && want_pairs && d.read(hr::kPairsFrame) == k) {
             sw::system::PairList list;
             const uint32_t count = d.read(hr::kPairsCount);
             list.dropped = d.read(hr::kPairsDropped);

@@ -75,6 +75,7 @@ inline constexpr uint32_t kPairsCount = 0x058;
 inline constexpr uint32_t kPairsDropped = 0x05C;
 inline constexpr uint32_t kPairsAddr = 0x060;
 inline constexpr uint32_t kPairsLost = 0x064;
+inline constexpr uint32_t kPairsFrame = 0x068;
 inline constexpr uint32_t kColorBase = 0x080;  // color c: kColorBase + c * kColorStride + 0/4/8
 constexpr uint32_t color_h(unsigned c) {
     return kColorBase + c * kColorStride + 0x0;
@@ -233,6 +234,10 @@ inline constexpr std::array kPairsAddrFields{
     field<SramAddr>("ADDR", 0, "SRAM word address of the last list (6 words a pair)")};
 inline constexpr std::array kPairsLostFields{
     field<Count19>("COUNT", 0, "pairs of the last list that did not fit its SRAM bank")};
+inline constexpr std::array kPairsFrameFields{field<Whole>(
+    "LISTS", 0,
+    "lists completed since reset: the last one matched camera frame LISTS-1's features in frame "
+    "LISTS")};
 inline constexpr std::array kColorHFields{
     field<ColorLo>("H_LO", 0, "hue lower bound (0..179), inclusive"),
     field<ColorHi>("H_HI", 179, "hue upper bound; H_LO > H_HI wraps through 0"),
@@ -336,6 +341,7 @@ inline constexpr auto kRegisters = [] {
         RegDesc{"PAIRS_DROPPED", kPairsDropped, Access::kRO, kPairsDroppedFields, "last pair list"},
         RegDesc{"PAIRS_ADDR", kPairsAddr, Access::kRO, kPairsAddrFields, "last pair list"},
         RegDesc{"PAIRS_LOST", kPairsLost, Access::kRO, kPairsLostFields, "last pair list"},
+        RegDesc{"PAIRS_FRAME", kPairsFrame, Access::kRO, kPairsFrameFields, "last pair list"},
     };
     constexpr std::array tail{
         RegDesc{"ERR_HARRIS", kErrHarris, Access::kRO, kErrFrameFields, "Harris frame_err_o"},
