@@ -35,8 +35,9 @@ std::optional<TwoPointSolution> solve_two_point(const PointPair& p1, const Point
     const double G = xp1 * xp1 + yp1 * yp1 - yp1 * yp2 - xp1 * xp2;  // 4.15
     const double H = yp1 * xp2 - yp2 * xp1;                          // 4.16
     s.Tx = (E * x1 + F * y1 + G * x2 + H * y2) / det;                // 4.11
-    // 4.12 prints "+H x2"; solving 4.2 gives "-H x2" (= +F x2). The printed sign is wrong
-    // whenever Tx != 0 and F != 0 (see the test TwoPoint.PrintedEq412IsWrong).
+    // 4.12 prints "+H x2"; solving 4.2 gives "-H x2" (= +F x2). The printed form is off by
+    // -2 F x2 / det, whatever Tx is: wrong unless F = 0 or x2 = 0 (tests
+    // TwoPoint.PrintedEq412IsWrongByMinus2FX2OverDet, ...IsRightOnlyWhereFOrX2IsZero).
     s.Ty = (-F * x1 + E * y1 - H * x2 + G * y2) / det;
 
     s.theta_thesis = std::atan2(-s.D, s.C);   // 4.9, all quadrants

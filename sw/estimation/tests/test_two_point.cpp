@@ -48,13 +48,18 @@ TEST(TwoPoint, DeterminantIsEquation48) {
     EXPECT_DOUBLE_EQ(sol->det, 16.0 + 9.0);  // |(3,4) - (7,1)|^2
 }
 
-TEST(TwoPoint, PrintedEq412IsWrong) {
-    // Eq 4.12 as printed, Ty = (-F x1 + E y1 + H x2 + G y2) / det, against the truth: it fails
-    // whenever Tx != 0 and F != 0, which is why the implementation uses -H x2.
-    const Similarity truth{0.2, 1.1, 25.0, -13.0};
-    const Point2 a{100, 50}, b{30, 200};
-    const auto p1 = through(truth, a), p2 = through(truth, b);
-    const double xp1 = a.x, yp1 = a.y, xp2 = b.x, yp2 = b.y;
+namespace {
+
+// Eq 4.12 as printed, Ty = (-F x1 + E y1 + H x2 + G y2) / det, differs from the corrected
+// form only in the sign of its x2 term, so its error is 2 H x2 / det = -2 F x2 / det: it does
+// not vanish with Tx = 0, only where F = 0 (both earlier points on a line through the origin)
+// or x2 = 0.
+struct PrintedEq412 {
+    double ty_printed, tx_printed, predicted_error;
+};
+
+PrintedEq412 printed_eq412(const PointPair& p1, const PointPair& p2) {
+    const double xp1 = p1.x, yp1 = p1.y, xp2 = p2.x, yp2 = p2.y;
     const double x1 = p1.x2, y1 = p1.y2, x2 = p2.x2, y2 = p2.y2;
     const double det =
         xp1 * xp1 + yp1 * yp1 + xp2 * xp2 + yp2 * yp2 - 2 * yp1 * yp2 - 2 * xp1 * xp2;
@@ -62,11 +67,49 @@ TEST(TwoPoint, PrintedEq412IsWrong) {
     const double F = yp2 * xp1 - yp1 * xp2;
     const double G = xp1 * xp1 + yp1 * yp1 - yp1 * yp2 - xp1 * xp2;
     const double H = yp1 * xp2 - yp2 * xp1;
-    const double ty_printed = (-F * x1 + E * y1 + H * x2 + G * y2) / det;
-    EXPECT_GT(std::abs(ty_printed - truth.ty), 1.0);
-    EXPECT_NEAR(solve_two_point(p1, p2)->Ty, truth.ty, 1e-9);
-    // Eq 4.11 as printed is right.
-    EXPECT_NEAR((E * x1 + F * y1 + G * x2 + H * y2) / det, truth.tx, 1e-9);
+    return {(-F * x1 + E * y1 + H * x2 + G * y2) / det, (E * x1 + F * y1 + G * x2 + H * y2) / det,
+            -2 * F * x2 / det};
+}
+
+struct Eq412Case {
+    const char* what;
+    Similarity truth;
+    Point2 a, b;
+    double error_px;  // -2 F x2 / det worked out by hand, to 0.01 px
+};
+
+}  // namespace
+
+TEST(TwoPoint, PrintedEq412IsWrongByMinus2FX2OverDet) {
+    const Eq412Case cases[] = {
+        {"Tx = 25", {0.2, 1.1, 25.0, -13.0}, {100, 50}, {30, 200}, -18.41},
+        {"Tx = 0", {0.2, 1.1, 0.0, -13.0}, {100, 50}, {30, 200}, 15.35},
+        // Two features 31.6 px apart near the right edge: F = -6000, det = 1000, x2 = 627.89.
+        {"Tx = 0, far from the origin", {0.02, 1.01, 0.0, 3.0}, {600, 400}, {630, 410}, 7534.70},
+    };
+    for (const Eq412Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        const auto p1 = through(c.truth, c.a), p2 = through(c.truth, c.b);
+        const PrintedEq412 printed = printed_eq412(p1, p2);
+        const double error = printed.ty_printed - c.truth.ty;
+        EXPECT_NEAR(error, printed.predicted_error, 1e-9 * (1 + std::abs(error)));
+        EXPECT_NEAR(error, c.error_px, 0.01);
+        EXPECT_NEAR(solve_two_point(p1, p2)->Ty, c.truth.ty, 1e-9);
+        // Eq 4.11 as printed is right.
+        EXPECT_NEAR(printed.tx_printed, c.truth.tx, 1e-9);
+    }
+}
+
+TEST(TwoPoint, PrintedEq412IsRightOnlyWhereFOrX2IsZero) {
+    // F = 0: (600, 400) and (630, 420) lie on a line through the origin.
+    const Similarity truth{0.02, 1.01, 0.0, 3.0};
+    const PrintedEq412 f0 = printed_eq412(through(truth, {600, 400}), through(truth, {630, 420}));
+    EXPECT_NEAR(f0.ty_printed, truth.ty, 1e-9);
+    EXPECT_EQ(f0.predicted_error, 0.0);
+    // x2 = 0: the second point lands on column 0 of the later frame.
+    const Similarity shift{0.0, 1.0, -30.0, 3.0};
+    const PrintedEq412 x0 = printed_eq412(through(shift, {100, 50}), through(shift, {30, 200}));
+    EXPECT_NEAR(x0.ty_printed, shift.ty, 1e-9);
 }
 
 TEST(TwoPoint, CoincidentEarlierPointsGiveNoSolution) {
