@@ -9,11 +9,18 @@ add_library(helios_golden_color STATIC
 target_include_directories(helios_golden_color PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(helios_golden_color PUBLIC helios_formats opencv_core)
 
+# The color tests' inputs (photographs, generated targets, label masks), shared by these tests
+# and the RTL tests of tb/color; header-only, no Verilator.
+add_library(helios_color_scenes INTERFACE)
+target_include_directories(helios_color_scenes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_link_libraries(helios_color_scenes INTERFACE helios_golden_color opencv_imgproc
+    opencv_imgcodecs)
+
 add_executable(test_golden_color
     tests/test_rgb565.cpp
     tests/test_hsv.cpp
     tests/test_hsv_threshold.cpp
     tests/test_streak.cpp)
-target_link_libraries(test_golden_color PRIVATE helios_golden_color helios_data opencv_imgproc
-    opencv_imgcodecs GTest::gtest_main)
+target_link_libraries(test_golden_color PRIVATE helios_golden_color helios_color_scenes helios_data
+    GTest::gtest_main)
 gtest_discover_tests(test_golden_color PROPERTIES LABELS color-golden)

@@ -4,7 +4,7 @@
 # the software components).
 add_library(helios_tb_color INTERFACE)
 target_include_directories(helios_tb_color INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(helios_tb_color INTERFACE helios_tb helios_golden_color)
+target_link_libraries(helios_tb_color INTERFACE helios_tb helios_golden_color helios_color_scenes)
 
 add_executable(test_color_rtl test_rgb565_to_gray.cpp)
 target_link_libraries(test_color_rtl PRIVATE helios_tb_color helios_tb_gtest

@@ -49,7 +49,7 @@ public:
     // Sets the ports (sampled with the frame's first pixel), queues the frame and its golden
     // words (HSV, labels, streaks: the three golden models in a chain), and runs until the
     // source has sent it.
-    bool frame(const Rgb565Frame& f, const std::vector<golden::HsvBounds>& bounds,
+    bool frame(const color_scenes::Rgb565Frame& f, const std::vector<golden::HsvBounds>& bounds,
                uint64_t max_cycles) {
         auto& d = sim_.dut();
         apply_bounds(d, std::span<const golden::HsvBounds>(bounds));

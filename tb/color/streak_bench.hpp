@@ -59,7 +59,7 @@ public:
 
     // Sets the size ports, queues a whole frame and runs until the source has sent it, so the
     // next frame may use other sizes (they are sampled with each frame's first pixel).
-    bool frame(const LabelFrame& f, uint64_t max_cycles) {
+    bool frame(const color_scenes::LabelFrame& f, uint64_t max_cycles) {
         sim_.dut().width_i = static_cast<SData>(f.width);
         sim_.dut().height_i = static_cast<SData>(f.height);
         for (int y = 0; y < f.height; ++y)

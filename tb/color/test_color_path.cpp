@@ -19,13 +19,8 @@ namespace {
 
 using namespace helios::tb;
 using namespace helios::tb::color;
-using helios::golden::HsvBounds;
+using namespace helios::color_scenes;
 namespace swc = helios::sw::color;
-
-// Settings that find something in the photographs: orange-red (wrapping) and yellow-green.
-std::vector<HsvBounds> photo_bounds() {
-    return {{165, 12, 60, 255, 50, 255, true}, {20, 45, 60, 255, 50, 255, true}};
-}
 
 std::vector<swc::StreakWord> words_of(const std::vector<Beat>& beats, size_t from) {
     std::vector<swc::StreakWord> w;

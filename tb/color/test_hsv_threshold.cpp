@@ -9,7 +9,6 @@
 
 #include "Vhsv_threshold8.h"
 #include "bounds_ports.hpp"
-#include "color_scenes.hpp"
 #include "helios/golden/hsv.hpp"
 #include "helios/golden/hsv_threshold.hpp"
 #include "helios/tb/axis.hpp"

@@ -14,6 +14,7 @@ namespace {
 
 using namespace helios::tb;
 using namespace helios::tb::color;
+using namespace helios::color_scenes;
 
 class HsvStall : public ::testing::TestWithParam<StallMode> {};
 

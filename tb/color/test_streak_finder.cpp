@@ -15,6 +15,7 @@ namespace {
 
 using namespace helios::tb;
 using namespace helios::tb::color;
+using namespace helios::color_scenes;
 
 class StreakStall : public ::testing::TestWithParam<StallMode> {};
 

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test inputs of the color path: every RGB565 color, the photographs, generated two-dot targets
-// and label masks.
+// Test inputs of the color cores and their golden models: colors, photographs, targets, masks.
 #pragma once
 
 #include <cmath>
@@ -17,7 +16,7 @@
 #include "helios/golden/hsv_threshold.hpp"
 #include "helios/golden/rgb565.hpp"
 
-namespace helios::tb::color {
+namespace helios::color_scenes {
 
 struct Rgb565Frame {
     std::vector<uint16_t> pixels;
@@ -44,6 +43,11 @@ inline Rgb565Frame photograph(const std::string& vectors_dir, const std::string&
 // The thesis's settings for its target (Figure 5.4): red wraps through hue 0, then cyan.
 inline std::vector<golden::HsvBounds> thesis_bounds() {
     return {{170, 10, 120, 255, 80, 255, true}, {80, 100, 120, 255, 80, 255, true}};
+}
+
+// Settings that find something in the photographs: orange-red (wrapping) and yellow-green.
+inline std::vector<golden::HsvBounds> photo_bounds() {
+    return {{165, 12, 60, 255, 50, 255, true}, {20, 45, 60, 255, 50, 255, true}};
 }
 
 struct TwoDotTarget {
@@ -145,4 +149,4 @@ inline LabelFrame checker_labels(int width, int height, int colors) {
     return f;
 }
 
-}  // namespace helios::tb::color
+}  // namespace helios::color_scenes
