@@ -185,24 +185,39 @@ TEST(Pipelines, AnIntegerShiftIsFoundExactlyByEveryFrontEnd) {
     for (const auto& p : hp.pairs)
         exact += (static_cast<int>(p.x2) - static_cast<int>(p.x) == 5 &&
                   static_cast<int>(p.y2) - static_cast<int>(p.y) == -3);
-    EXPECT_GT(static_cast<double>(exact), 0.95 * static_cast<double>(hp.pairs.size()));
+    std::cout << "[ MEASURED ] " << exact << " of " << hp.pairs.size() << " pairs exact\n";
+    // Deterministic; measured 12 of 1,093 pairs off the true shift, bound +25%.
+    EXPECT_LE(hp.pairs.size() - exact, 15u);
     // The image centre's shift, the angle and the scale (tx, ty are the origin's, where a
-    // 1e-5 rad angle error already moves the answer by a hundredth of a pixel).
-    const auto expect_shift = [](const std::optional<sw::Similarity>& e, double tol,
+    // 1e-5 rad angle error already moves the answer by a hundredth of a pixel). Each bound is
+    // the residual measured (the [ MEASURED ] lines) plus 25%.
+    struct Tolerance {
+        double centre_px, angle_rad, scale;
+    };
+    const auto expect_shift = [](const std::optional<sw::Similarity>& e, Tolerance tol,
                                  const char* who) {
         ASSERT_TRUE(e.has_value()) << who;
         const sw::Point2 c = e->apply(kCentre);
-        EXPECT_NEAR(c.x - kCentre.x, 5.0, tol) << who;
-        EXPECT_NEAR(c.y - kCentre.y, -3.0, tol) << who;
-        EXPECT_NEAR(e->theta, 0.0, 1e-4) << who;
-        EXPECT_NEAR(e->scale, 1.0, 1e-4) << who;
+        std::cout << "[ MEASURED ] " << who << ": centre shift error (" << c.x - kCentre.x - 5.0
+                  << ", " << c.y - kCentre.y + 3.0 << ") px, angle " << e->theta << ", scale - 1 "
+                  << e->scale - 1.0 << "\n";
+        EXPECT_NEAR(c.x - kCentre.x, 5.0, tol.centre_px) << who;
+        EXPECT_NEAR(c.y - kCentre.y, -3.0, tol.centre_px) << who;
+        EXPECT_NEAR(e->theta, 0.0, tol.angle_rad) << who;
+        EXPECT_NEAR(e->scale, 1.0, tol.scale) << who;
     };
-    expect_shift(sw::estimate_similarity_ransac(hp.pairs).estimate, 0.01, "ours");
+    // Measured: 0.0025 px, 1.55e-5 rad, 1.29e-5.
+    expect_shift(sw::estimate_similarity_ransac(hp.pairs).estimate, {0.0031, 1.94e-5, 1.61e-5},
+                 "ours");
     const auto corners = hx::opencv_harris_corners(f0, static_cast<int>(hp.features));
     EXPECT_EQ(corners.size(), hp.features);
-    expect_shift(hx::opencv_tm_step(f0, f1, corners).estimate, 0.01, "OpenCV TM");
-    // LK iterates to 0.01 px per feature and interpolates: close, not exact (0.013 px here).
-    expect_shift(hx::opencv_lk_step(f0, f1, corners).estimate, 0.03, "OpenCV LK");
+    // Measured: 0.0053 px, 6.1e-6 rad, 3.29e-5.
+    expect_shift(hx::opencv_tm_step(f0, f1, corners).estimate, {0.0067, 7.6e-6, 4.12e-5},
+                 "OpenCV TM");
+    // LK iterates to 0.01 px per feature and interpolates: close, not exact. Measured: 0.0125
+    // px, 1.16e-5 rad, 9.64e-5.
+    expect_shift(hx::opencv_lk_step(f0, f1, corners).estimate, {0.0157, 1.45e-5, 1.21e-4},
+                 "OpenCV LK");
 }
 
 // The shortened experiments (same per-frame speeds as the full ones, fewer frames): the
@@ -234,18 +249,18 @@ TEST(ShortExperiment, Rotation) {
     const hx::ExperimentResult r = run_short(hx::short_rotation());
     ASSERT_EQ(r.frames, 67u);
     EXPECT_NEAR(r.truth.total, 90.0, 1e-9);
-    EXPECT_LT(err(r, hx::Method::kBoth), 0.1);
+    EXPECT_LT(err(r, hx::Method::kBoth), 0.040);  // measured 0.0323 %, +25%
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kThesis));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     // Pyramidal LK is better here (0.011 % against 0.032 %): not asserted the other way round.
-    EXPECT_LT(err(r, hx::Method::kOpenCvLk), 0.1);
+    EXPECT_LT(err(r, hx::Method::kOpenCvLk), 0.0135);  // measured 0.0108 %, +25%
 }
 
 TEST(ShortExperiment, Scale) {
     const hx::ExperimentResult r = run_short(hx::short_scale());
     ASSERT_EQ(r.frames, 44u);
     EXPECT_NEAR(r.truth.total, 1.0, 1e-9);
-    EXPECT_LT(err(r, hx::Method::kBoth), 0.2);
+    EXPECT_LT(err(r, hx::Method::kBoth), 0.121);  // measured 0.0968 %, +25%
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));
 }
@@ -254,10 +269,11 @@ TEST(ShortExperiment, Translation) {
     const hx::ExperimentResult r = run_short(hx::short_translation());
     ASSERT_EQ(r.frames, 50u);
     EXPECT_NEAR(r.truth.total, 112.5, 1e-9);
-    EXPECT_LT(err(r, hx::Method::kBoth), 0.05);
+    EXPECT_LT(err(r, hx::Method::kBoth), 0.0168);  // measured 0.0135 %, +25%
     // The integer pipelines lose about 2 %: every sub-pixel part of a step is rounded away.
-    EXPECT_GT(err(r, hx::Method::kThesis), 1.0);
-    EXPECT_GT(err(r, hx::Method::kOpenCvTm), 1.0);
+    // Measured 2.22 % and 2.03 %, bounds 25% below.
+    EXPECT_GT(err(r, hx::Method::kThesis), 1.66);
+    EXPECT_GT(err(r, hx::Method::kOpenCvTm), 1.52);
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kSubpixel));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));

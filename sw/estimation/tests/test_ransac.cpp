@@ -233,7 +233,8 @@ TEST(RansacRefinement, LeastSquaresImprovesNoisyInliers) {
     }
     std::cout << "[ MEASURED ] mean corner error: two-point " << err_two / trials
               << " px, least squares " << err_lsq / trials << " px\n";
-    EXPECT_LT(err_lsq, 0.5 * err_two);  // measured: about 0.35
+    // Measured 0.354 (default seed), at most 0.401 over HELIOS_SEED = 1..100: bound +25%.
+    EXPECT_LT(err_lsq, 0.5 * err_two);
 }
 
 TEST(SimilarityLsq, ExactOnNoiseFreeDataAndNeedsTwoDistinctPoints) {

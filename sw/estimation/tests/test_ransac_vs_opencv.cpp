@@ -93,5 +93,7 @@ TEST(RansacPipeline, SubpixelImprovesEstimatesFromRealMatches) {
         "[ MEASURED ] matched texture: corner RMS integer %.3f px, sub-pixel %.3f px, "
         "OpenCV (integer) %.3f px\n",
         err_int / trials, err_sub / trials, err_cv / trials);
+    // Measured 0.18 (default seed), at most 0.672 over HELIOS_SEED = 1..100 (six frame pairs
+    // only): bound +4%.
     EXPECT_LT(err_sub, 0.7 * err_int);
 }

@@ -106,5 +106,6 @@ TEST(Subpixel, ReducesMatchErrorOnATexturedImage) {
     err_sub /= n;
     std::cout << "[ MEASURED ] mean match error: integer " << err_int << " px, sub-pixel "
               << err_sub << " px over " << n << " matches\n";
+    // Measured 0.30 (default seed), at most 0.436 over HELIOS_SEED = 1..100: bound +15%.
     EXPECT_LT(err_sub, 0.5 * err_int);
 }

@@ -165,10 +165,11 @@ TEST(BrownConrady, QuadraticFitResidualOnLeftIntrinsics) {
             "radial RMS %.3f px; point RMS %.3f px, max %.3f px (%zu points)\n",
             f->model.cx, f->model.cy, f->model.alpha1, f->model.alpha2, f->model.alpha3,
             f->rms_radial_px, f->rms_px, f->max_px, f->points);
-    // Regression bounds on the measured figures (docs/estimation.md), not accuracy claims.
+    // Regression bounds, not accuracy claims: the point RMS measured (docs/estimation.md 8.3;
+    // deterministic, no random input) plus 25%.
     EXPECT_LT(at_pp->rms_px, at_centre->rms_px);
-    EXPECT_LT(at_centre->rms_px, 20.0);
-    EXPECT_LT(at_pp->rms_px, 10.0);
+    EXPECT_LT(at_centre->rms_px, 4.75);  // measured 3.787 px
+    EXPECT_LT(at_pp->rms_px, 1.75);      // measured 1.401 px
 }
 
 TEST(BrownConrady, BadFilesGiveOneLineErrors) {

@@ -290,9 +290,12 @@ TEST(DotTracker, DotLeavingForThirtyFramesIsPredictedFromTheOtherDot) {
         "%.2f px borrowing the other dot's velocity, %.2f px on its own; largest step after "
         "re-entry %.2f px\n",
         2 * std::numbers::pi * 150 / 300, err_borrow, err_own, step_borrow);
+    // Measured 5.86 px with the default seed, at most 6.58 px over HELIOS_SEED = 1..1000: the
+    // bound is 22% above that.
     EXPECT_LT(err_borrow, 8.0);
     // Re-entry without a jump: no frame-to-frame step beyond the dot's own speed (3.1 px) plus
-    // the remaining error.
+    // the remaining error. Measured 6.82 px (default seed), at most 8.57 px over HELIOS_SEED =
+    // 1..1000: the bound is 17% above that.
     EXPECT_LT(step_borrow, 10.0);
 }
 
@@ -356,5 +359,6 @@ TEST(DotTracker, RandomSingleFrameGlitchesAreRejected) {
         glitches, worst, false_rejects);
     EXPECT_GT(glitches, 30);
     EXPECT_EQ(false_rejects, 0);
-    EXPECT_LT(worst, 2.5);
+    // Measured 1.14 px (default seed), at most 1.63 px over HELIOS_SEED = 1..1000; bound +23%.
+    EXPECT_LT(worst, 2.0);
 }

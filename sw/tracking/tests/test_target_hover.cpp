@@ -61,11 +61,13 @@ TEST(Target, FollowsASlowTurnAndApproach) {
         e = t.step(dot(truth.apply(r0)), dot(truth.apply(c0)));
     }
     ASSERT_TRUE(e.valid);
-    EXPECT_NEAR(e.heading, kPi / 2, 1e-3);
-    EXPECT_NEAR(e.scale, 1.5, 1e-3);
-    EXPECT_NEAR(e.position.x, 350, 0.05);
-    EXPECT_NEAR(e.position.y, 220, 0.05);
-    EXPECT_NEAR(e.reference_to_current.tx, truth.tx, 0.1);
+    // Noise-free and deterministic: what is left is the filters' lag 30 frames after the
+    // motion stops. Bounds = the residuals measured (in the comments) plus 25%.
+    EXPECT_NEAR(e.heading, kPi / 2, 3.1e-5);                  // -2.48e-5 rad
+    EXPECT_NEAR(e.scale, 1.5, 1.2e-5);                        // -9.3e-6
+    EXPECT_NEAR(e.position.x, 350, 5.9e-4);                   // -4.7e-4 px
+    EXPECT_NEAR(e.position.y, 220, 3.9e-4);                   // +3.1e-4 px
+    EXPECT_NEAR(e.reference_to_current.tx, truth.tx, 0.018);  // -0.0146 px
 }
 
 TEST(Target, UndistortsCentresBeforeFiltering) {
@@ -148,7 +150,8 @@ TEST(Hover, EstimatorTracksASequenceOfNoisyPairs) {
         "deg (truth %.3f), scale %.4f (truth %.4f)\n",
         last.rotation * 180 / kPi, truth_cum.theta * 180 / kPi, last.scale, truth_cum.scale);
     // Per-frame errors add up as a random walk: about 0.12 deg and 0.25 % of scale (1 sigma)
-    // after 60 frames; the bounds are some 5 sigma.
+    // after 60 frames; the bounds are some 5 sigma, because HELIOS_SEED may be any seed.
+    // Measured over HELIOS_SEED = 1..100: RMS 0.137 deg and 0.233 %, worst 0.283 deg and 0.645 %.
     EXPECT_NEAR(last.rotation, truth_cum.theta, 0.01);
     EXPECT_NEAR(last.scale / truth_cum.scale, 1.0, 0.0125);
 }
