@@ -20,7 +20,10 @@
 //    (Chebyshev distance <= 1, the 8-neighbourhood) of some location in the reference top-N.
 //  - asserted (>= 90% against (a)): agreement at the tie-free N that bracket N = 100 and 500,
 //    i.e. the class boundaries of equal golden strengths around the N-th place (see
-//    StrongestCornersAfterNms). The naive figure at the nominal N is reported as well.
+//    StrongestCornersAfterNms).
+//  - asserted at the nominal N = 500 with the tie rule both sides share (each side ranked by
+//    its own response, golden strength or float R, ties in raster order): the misses against
+//    (a) and against (b), at most the measured count plus 25% (kNominal500 below).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -180,6 +183,17 @@ cv::Mat load_gray(const std::string& name) {
     return cv::imread(path, cv::IMREAD_UNCHANGED);
 }
 
+// The nominal N = 500 on the 640x480 images, raster ties on both sides: golden top-500
+// features with no reference top-500 location within 1 pixel, as measured; the test allows
+// 25% more.
+struct Nominal500 {
+    const char* image;
+    size_t misses_vs_decomposed, misses_vs_corner_harris;
+};
+constexpr Nominal500 kNominal500[] = {{"aero1_640x480.png", 54, 85},
+                                      {"aero3_640x480.png", 71, 132}};
+constexpr double kMissMargin = 0.25;
+
 std::string pct(double v) {
     char buf[16];
     std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * v);
@@ -315,7 +329,7 @@ TEST_P(OpenCVCompare, StrongestCornersAfterNms) {
                  "cornerHarris | naive, raster ties: vs decomposed | vs full | vs cornerHarris | "
                  "tie class: ref top-N' | vs decomposed | raster ties | tie-free N_lo | vs "
                  "decomposed | tie-free N_hi | vs decomposed | decomposed vs full | full vs "
-                 "cornerHarris | golden R-NMS vs decomposed |\n";
+                 "cornerHarris | golden R-NMS vs decomposed | decomposed vs cornerHarris |\n";
 
     // The criterion needs N corners: on the 640x480 vectors it is asserted for N = 100 and 500.
     // The small vectors have fewer corners than N (the >> 11 of section 1.4 leaves few non-zero
@@ -344,6 +358,7 @@ TEST_P(OpenCVCompare, StrongestCornersAfterNms) {
         // For context: the two float references against each other, and the golden R ranking.
         const double d_full = agreement(d, f), f_ch = agreement(f, c);
         const double rnms_dec = agreement(top_n(golden_rnms, nn), d);
+        const double d_ch = agreement(d, c);
         // The strength of the N-th golden feature and its tie class, ranks N_lo+1 .. N_hi.
         const int cutoff = nn ? strength_at(golden_sorted[nn - 1]) : 0;
         const size_t n_lo = count_if_strength([&](int s) { return s > cutoff; });
@@ -364,7 +379,8 @@ TEST_P(OpenCVCompare, StrongestCornersAfterNms) {
                   << pct(a_ch) << " | " << pct(r_dec) << " | " << pct(r_full) << " | " << pct(r_ch)
                   << " | " << n_hi << " | " << pct(tc_dec) << " | " << pct(tc_raster) << " | "
                   << n_lo << " | " << pct(tf_lo) << " | " << n_hi << " | " << pct(tf_hi) << " | "
-                  << pct(d_full) << " | " << pct(f_ch) << " | " << pct(rnms_dec) << " |\n";
+                  << pct(d_full) << " | " << pct(f_ch) << " | " << pct(rnms_dec) << " | "
+                  << pct(d_ch) << " |\n";
         std::cout << "[ misses   ] " << name << " N=" << nn << ": naive (raster ties) "
                   << m_naive.total << " (" << m_naive.at_strength << " of strength " << cutoff
                   << ", " << m_naive.plateau_location << " on a plateau, no reference maximum "
@@ -391,6 +407,7 @@ TEST_P(OpenCVCompare, StrongestCornersAfterNms) {
         RecordProperty(tag + "_decomposed_float_vs_full_kernel_float", pct(d_full));
         RecordProperty(tag + "_full_kernel_float_vs_cornerHarris", pct(f_ch));
         RecordProperty(tag + "_golden_r_nms_vs_decomposed", pct(rnms_dec));
+        RecordProperty(tag + "_decomposed_float_vs_cornerHarris", pct(d_ch));
         if (full_criterion) {
             EXPECT_EQ(nn, n);
             EXPECT_LE(n_lo, n);
@@ -400,6 +417,24 @@ TEST_P(OpenCVCompare, StrongestCornersAfterNms) {
                                    << " vs the decomposed float reference";
             EXPECT_GE(tf_hi, 0.90) << name << " N=" << n << ": tie-free N_hi=" << n_hi
                                    << " vs the decomposed float reference";
+            // The nominal N with the shared tie rule: raster order breaks ties on both sides.
+            if (n == 500) {
+                const auto want =
+                    std::find_if(std::begin(kNominal500), std::end(kNominal500),
+                                 [&](const Nominal500& m) { return name == m.image; });
+                ASSERT_NE(want, std::end(kNominal500)) << name << ": no measured figure";
+                const auto miss_dec = static_cast<size_t>(misses(g_raster, d).total);
+                const auto miss_ch = static_cast<size_t>(misses(g_raster, c).total);
+                std::cout << "[ nominal  ] " << name << " N=500, raster ties: " << n - miss_dec
+                          << " of 500 within 1 px of the decomposed reference (" << pct(r_dec)
+                          << "), " << n - miss_ch << " of cv::cornerHarris (" << pct(r_ch) << ")\n";
+                EXPECT_LE(miss_dec,
+                          static_cast<size_t>((1 + kMissMargin) * want->misses_vs_decomposed))
+                    << name << ": measured " << want->misses_vs_decomposed << " misses";
+                EXPECT_LE(miss_ch,
+                          static_cast<size_t>((1 + kMissMargin) * want->misses_vs_corner_harris))
+                    << name << ": measured " << want->misses_vs_corner_harris << " misses";
+            }
         } else {
             EXPECT_EQ(n_hi, nn) << name << ": all features compared, a tie-free N";
             EXPECT_GE(a_dec, 0.75) << name << " N=" << nn << " vs the decomposed float reference";
