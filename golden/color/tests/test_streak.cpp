@@ -180,8 +180,8 @@ TEST(GoldenStreak, BeatModelEqualsWholeFrameModelOnEveryColorTestFrame) {
         records += s.size();
         nonempty += !s.empty();
     }
-    // Every input has records but the empty mask and the two aerial photographs, which are
-    // gray (saturation 0: no label under either setting) under both settings.
+    // Every input has records but the empty mask and the two aerial photographs under both
+    // settings: they are gray, saturation 0, so no pixel has a label.
     EXPECT_EQ(frames.size(), 43u);
     EXPECT_EQ(nonempty, frames.size() - 5);
     std::printf("[ streaks  ] %zu frames, %zu records: beat model = whole-frame model\n",
