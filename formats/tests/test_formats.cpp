@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "helios/formats/camera.hpp"
 #include "helios/formats/color.hpp"
 #include "helios/formats/harris.hpp"
 #include "helios/formats/pq.hpp"
@@ -82,6 +83,37 @@ TEST(Formats, ColorWordsFollowTheTables) {
     EXPECT_EQ(hf::color::unpack_streak(hf::color::pack_streak(s)), s);
     EXPECT_EQ(hf::color::frame_end(12, true), 0x8000000Cu);
     EXPECT_EQ(hf::color::frame_end(0xFFFFFF, false), 0x00FFFFFFu);
+}
+
+TEST(Formats, CameraPatternCodeIsThePositionOfRed) {
+    // docs/camera.md section 3.1: bit 0 the column of red in the top-left 2x2 cell, bit 1 its row.
+    namespace hc = hf::camera;
+    using P = hc::BayerPattern;
+    EXPECT_EQ(hc::site(P::kRggb, 0, 0), hc::Site::kRed);
+    EXPECT_EQ(hc::site(P::kRggb, 1, 0), hc::Site::kGreenRedRow);
+    EXPECT_EQ(hc::site(P::kRggb, 0, 1), hc::Site::kGreenBlueRow);
+    EXPECT_EQ(hc::site(P::kRggb, 1, 1), hc::Site::kBlue);
+    EXPECT_EQ(hc::site(P::kGrbg, 1, 0), hc::Site::kRed);
+    EXPECT_EQ(hc::site(P::kGrbg, 0, 1), hc::Site::kBlue);
+    EXPECT_EQ(hc::site(P::kGbrg, 0, 1), hc::Site::kRed);
+    EXPECT_EQ(hc::site(P::kGbrg, 1, 0), hc::Site::kBlue);
+    EXPECT_EQ(hc::site(P::kBggr, 1, 1), hc::Site::kRed);
+    EXPECT_EQ(hc::site(P::kBggr, 0, 0), hc::Site::kBlue);
+    EXPECT_EQ(hc::site(P::kBggr, 2, 3), hc::Site::kGreenRedRow);  // any 2x2 cell repeats
+    for (P p : hc::kAllPatterns) EXPECT_EQ(hc::parse_pattern(hc::pattern_name(p)), p);
+    EXPECT_FALSE(hc::parse_pattern("rggb").has_value());
+    EXPECT_FALSE(hc::parse_pattern("RGB").has_value());
+}
+
+TEST(Formats, CameraRgbWordIsRGBWithBlueLow) {
+    // docs/camera.md section 4.2: channel c at [c*bits +: bits], B = 0, G = 1, R = 2.
+    namespace hc = hf::camera;
+    EXPECT_EQ(hc::pack_rgb({0x3FF, 0x001, 0x200}, 10), (0x3FFull << 20) | (0x001ull << 10) | 0x200);
+    EXPECT_EQ(hc::pack_rgb({0xAB, 0xCD, 0xEF}, 8), 0xABCDEFull);
+    EXPECT_EQ(hc::unpack_rgb(0xABCDEF, 8), (hc::Rgb{0xAB, 0xCD, 0xEF}));
+    EXPECT_EQ(hc::unpack_rgb(hc::pack_rgb({1023, 512, 7}, 10), 10), (hc::Rgb{1023, 512, 7}));
+    EXPECT_EQ(hc::kGainOne, 256);
+    EXPECT_EQ(hc::kGainMax, 4095);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "helios/formats/camera.hpp"
 #include "helios/formats/color.hpp"
 #include "helios/formats/framing.hpp"
 #include "helios/formats/harris.hpp"
@@ -26,19 +27,26 @@ namespace {
 
 namespace hf = helios::formats;
 
+// A field gives NAME_LSB and NAME_W, a word NAME_W only, a constant NAME itself (a code or an
+// index the RTL compares with).
+enum class Kind { kField, kWord, kConstant };
+
 struct Entry {
     std::string name;
     unsigned lsb = 0;
-    unsigned width = 0;
-    bool is_word = false;  // a whole word's width: NAME_W only
+    unsigned width = 0;  // the constant's value for kConstant
+    Kind kind = Kind::kField;
 };
 
 template <class F>
 Entry field(const char* name) {
-    return {name, F::lsb, F::width, false};
+    return {name, F::lsb, F::width, Kind::kField};
 }
 Entry word(const char* name, unsigned bits) {
-    return {name, 0, bits, true};
+    return {name, 0, bits, Kind::kWord};
+}
+Entry constant(const char* name, unsigned value) {
+    return {name, 0, value, Kind::kConstant};
 }
 
 struct Section {
@@ -92,6 +100,19 @@ std::vector<Section> sections() {
           field<color::StreakColor>("STREAK_COLOR"),
           field<color::FrameEndCount>("STREAK_END_COUNT"),
           field<color::FrameEndDropped>("STREAK_END_DROPPED")}},
+        {"Camera front end (docs/camera.md): the sensor word, pattern_i {red row, red column}, the "
+         "channel index c of an {R, G, B} word (channel c at [c*DATA_W +: DATA_W]), U4.8 gains",
+         {word("CAM_SENSOR", camera::kSensorBits), word("CAM_PATTERN", camera::kPatternBits),
+          field<camera::PatternRedX>("CAM_PATTERN_RED_X"),
+          field<camera::PatternRedY>("CAM_PATTERN_RED_Y"),
+          constant("CAM_BAYER_RGGB", camera::pattern_code(camera::BayerPattern::kRggb)),
+          constant("CAM_BAYER_GRBG", camera::pattern_code(camera::BayerPattern::kGrbg)),
+          constant("CAM_BAYER_GBRG", camera::pattern_code(camera::BayerPattern::kGbrg)),
+          constant("CAM_BAYER_BGGR", camera::pattern_code(camera::BayerPattern::kBggr)),
+          constant("CAM_RGB_B", camera::kRgbChannelB), constant("CAM_RGB_G", camera::kRgbChannelG),
+          constant("CAM_RGB_R", camera::kRgbChannelR), word("CAM_GAIN", camera::kGainBits),
+          constant("CAM_GAIN_FRAC", camera::kGainFracBits),
+          constant("CAM_GAIN_ONE", camera::kGainOne)}},
     };
 }
 
@@ -102,11 +123,17 @@ std::string formats_vh() {
           "by helios_gen_formats, do not edit.\n"
           "//\n"
           "// `include inside a module body (no include guard: each module needs its own copy).\n"
-          "// A field NAME is word[NAME_LSB +: NAME_W]; a word NAME has NAME_W bits.\n";
+          "// A field NAME is word[NAME_LSB +: NAME_W]; a word NAME has NAME_W bits; a constant "
+          "NAME is a code.\n";
     for (const Section& s : sections()) {
         os << "\n// " << s.title << "\n";
         for (const Entry& e : s.entries) {
-            if (!e.is_word) os << "localparam integer " << e.name << "_LSB = " << e.lsb << ";\n";
+            if (e.kind == Kind::kConstant) {
+                os << "localparam integer " << e.name << " = " << e.width << ";\n";
+                continue;
+            }
+            if (e.kind == Kind::kField)
+                os << "localparam integer " << e.name << "_LSB = " << e.lsb << ";\n";
             os << "localparam integer " << e.name << "_W = " << e.width << ";\n";
         }
     }

@@ -2,7 +2,7 @@
 // Word formats that cross a core boundary, as localparams: generated from formats/ by helios_gen_formats, do not edit.
 //
 // `include inside a module body (no include guard: each module needs its own copy).
-// A field NAME is word[NAME_LSB +: NAME_W]; a word NAME has NAME_W bits.
+// A field NAME is word[NAME_LSB +: NAME_W]; a word NAME has NAME_W bits; a constant NAME is a code.
 
 // frame_err_o of every raster framer: sticky stream-error flags (docs/framing.md)
 localparam integer FRAME_ERR_W = 5;
@@ -121,3 +121,21 @@ localparam integer STREAK_END_COUNT_LSB = 0;
 localparam integer STREAK_END_COUNT_W = 24;
 localparam integer STREAK_END_DROPPED_LSB = 31;
 localparam integer STREAK_END_DROPPED_W = 1;
+
+// Camera front end (docs/camera.md): the sensor word, pattern_i {red row, red column}, the channel index c of an {R, G, B} word (channel c at [c*DATA_W +: DATA_W]), U4.8 gains
+localparam integer CAM_SENSOR_W = 10;
+localparam integer CAM_PATTERN_W = 2;
+localparam integer CAM_PATTERN_RED_X_LSB = 0;
+localparam integer CAM_PATTERN_RED_X_W = 1;
+localparam integer CAM_PATTERN_RED_Y_LSB = 1;
+localparam integer CAM_PATTERN_RED_Y_W = 1;
+localparam integer CAM_BAYER_RGGB = 0;
+localparam integer CAM_BAYER_GRBG = 1;
+localparam integer CAM_BAYER_GBRG = 2;
+localparam integer CAM_BAYER_BGGR = 3;
+localparam integer CAM_RGB_B = 0;
+localparam integer CAM_RGB_G = 1;
+localparam integer CAM_RGB_R = 2;
+localparam integer CAM_GAIN_W = 12;
+localparam integer CAM_GAIN_FRAC = 8;
+localparam integer CAM_GAIN_ONE = 256;
