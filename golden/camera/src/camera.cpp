@@ -5,6 +5,8 @@
 #include "helios/formats/color.hpp"
 
 #include <algorithm>
+
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -178,6 +180,20 @@ std::vector<uint16_t> camera_front(const cv::Mat& raw, BayerPattern p, const Gai
                                    int bits) {
     check_image(raw, 1, bits, "camera_front");
     return rgb_to_rgb565(color_balance(bayer_demosaic(raw, p), gains, bits), bits);
+}
+
+int opencv_bayer_code(BayerPattern p) {
+    switch (p) {
+        case BayerPattern::kRggb:
+            return cv::COLOR_BayerRGGB2RGB;
+        case BayerPattern::kGrbg:
+            return cv::COLOR_BayerGRBG2RGB;
+        case BayerPattern::kGbrg:
+            return cv::COLOR_BayerGBRG2RGB;
+        case BayerPattern::kBggr:
+            return cv::COLOR_BayerBGGR2RGB;
+    }
+    throw std::invalid_argument("opencv_bayer_code: not a pattern");
 }
 
 std::vector<uint64_t> rgb_words(const cv::Mat& rgb, int bits) {

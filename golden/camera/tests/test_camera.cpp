@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "camera_scenes.hpp"
 #include "helios/formats/color.hpp"
 #include "helios/golden/camera.hpp"
 #include "helios/golden/rgb565.hpp"
@@ -72,9 +73,7 @@ TEST(CameraGolden, InteriorMeansPerSiteAndBorderRepeat) {
 TEST(CameraGolden, BorderIsTheNearestInteriorPixel) {
     std::mt19937_64 rng(7);
     for (auto [w, h] : {std::pair{3, 5}, {4, 4}, {7, 3}, {17, 9}}) {
-        cv::Mat raw(h, w, CV_16UC1);
-        for (auto it = raw.begin<uint16_t>(); it != raw.end<uint16_t>(); ++it)
-            *it = static_cast<uint16_t>(rng() & 1023);
+        const cv::Mat raw = helios::camera_scenes::noise(w, h, 10, rng());
         for (P p : kAllPatterns) {
             const cv::Mat rgb = hg::bayer_demosaic(raw, p);
             for (int y = 0; y < h; ++y)
@@ -139,10 +138,7 @@ TEST(CameraGolden, WidenedSampleKeepsItsTopBits) {
 }
 
 TEST(CameraGolden, FrontIsDemosaicBalancePack) {
-    std::mt19937_64 rng(3);
-    cv::Mat raw(7, 11, CV_16UC1);
-    for (auto it = raw.begin<uint16_t>(); it != raw.end<uint16_t>(); ++it)
-        *it = static_cast<uint16_t>(rng() & 1023);
+    const cv::Mat raw = helios::camera_scenes::noise(11, 7, 10, 3);
     const hg::Gains gains{300, 256, 450};
     const std::vector<uint16_t> front = hg::camera_front(raw, P::kGrbg, gains, 10);
     const cv::Mat rgb = hg::bayer_demosaic(raw, P::kGrbg);

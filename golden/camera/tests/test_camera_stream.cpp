@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "camera_scenes.hpp"
 #include "helios/formats/framing.hpp"
 #include "helios/golden/camera.hpp"
 #include "helios/golden/camera_stream.hpp"
@@ -23,15 +24,12 @@ void PrintTo(const CameraBeat& b, std::ostream* os) {
 namespace {
 
 namespace hg = helios::golden;
+using helios::camera_scenes::noise;
 namespace hfr = helios::formats::framing;
 using P = helios::formats::camera::BayerPattern;
 
-cv::Mat noise16(int w, int h, uint64_t seed) {
-    cv::Mat m(h, w, CV_16UC1);
-    std::mt19937_64 rng(seed);
-    for (auto it = m.begin<uint16_t>(); it != m.end<uint16_t>(); ++it)
-        *it = static_cast<uint16_t>(rng() & 1023);
-    return m;
+cv::Mat noise10(int w, int h, uint64_t seed) {
+    return noise(w, h, 10, seed);
 }
 
 std::vector<hg::CameraBeat> frame_beats(const cv::Mat& rgb, int bits) {
@@ -61,7 +59,7 @@ TEST(CameraStreamGolden, CleanFramesAreTheDemosaicedFrames) {
                                                                            {{64, 32, P::kGbrg}, 3},
                                                                            {{5, 30, P::kGrbg}, 4}};
     for (const auto& [s, seed] : frames) {
-        const cv::Mat raw = noise16(s.width, s.height, seed);
+        const cv::Mat raw = noise10(s.width, s.height, seed);
         feed(m, raw, s);
         const std::vector<hg::CameraBeat> f = frame_beats(hg::bayer_demosaic(raw, s.pattern), 10);
         want.insert(want.end(), f.begin(), f.end());
@@ -75,7 +73,7 @@ TEST(CameraStreamGolden, CleanFramesAreTheDemosaicedFrames) {
 // of the whole frame: no output depends on a pixel after its slot.
 TEST(CameraStreamGolden, CutFrameSendsThePrefixOfItsOutput) {
     const int w = 11, h = 7;
-    const cv::Mat raw = noise16(w, h, 9);
+    const cv::Mat raw = noise10(w, h, 9);
     const std::vector<hg::CameraBeat> whole = frame_beats(hg::bayer_demosaic(raw, P::kGrbg), 10);
     for (int k : {0, 1, 2 * w + 2, 2 * w + 3, 3 * w, w * h - 1}) {
         hg::DemosaicStreamModel m(w, h, 10);
@@ -85,7 +83,7 @@ TEST(CameraStreamGolden, CutFrameSendsThePrefixOfItsOutput) {
         const std::vector<hg::CameraBeat> prefix(whole.begin(), whole.begin() + n);
         EXPECT_EQ(m.expected(), prefix) << "open frame, k = " << k;
         // The same k pixels, then a new frame: the cut frame's prefix, then the new frame whole.
-        const cv::Mat next = noise16(3, 4, 10);
+        const cv::Mat next = noise10(3, 4, 10);
         feed(m, next, {3, 4, P::kRggb});
         std::vector<hg::CameraBeat> want = prefix;
         const std::vector<hg::CameraBeat> f = frame_beats(hg::bayer_demosaic(next, P::kRggb), 10);
@@ -97,7 +95,7 @@ TEST(CameraStreamGolden, CutFrameSendsThePrefixOfItsOutput) {
 
 TEST(CameraStreamGolden, MisplacedTlastCutsAndDropsUntilTuser) {
     const int w = 9, h = 8;
-    const cv::Mat raw = noise16(w, h, 5);
+    const cv::Mat raw = noise10(w, h, 5);
     const std::vector<hg::CameraBeat> whole = frame_beats(hg::bayer_demosaic(raw, P::kRggb), 10);
     // tlast on pixel 40 (x = 4): pixels 0..39 are the frame, 40.. are dropped without a flag.
     hg::DemosaicStreamModel early(w, h, 10);

@@ -47,6 +47,10 @@ std::vector<uint16_t> rgb_to_rgb565(const cv::Mat& rgb, int bits);  // raster or
 std::vector<uint16_t> camera_front(const cv::Mat& raw, BayerPattern p, const Gains& gains,
                                    int bits);
 
+// The cv::cvtColor code whose bilinear demosaicing this model reproduces for pattern p, with R, G,
+// B output order (docs/camera.md section 3.1; OpenCV names a pattern by other cells).
+int opencv_bayer_code(BayerPattern p);
+
 // The {R, G, B} words of camera_demosaic / camera_balance (formats::camera::pack_rgb) in raster
 // order, and one pixel of a three-channel image.
 std::vector<uint64_t> rgb_words(const cv::Mat& rgb, int bits);
