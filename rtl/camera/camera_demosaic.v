@@ -2,15 +2,16 @@
 // Bilinear Bayer demosaicer, bit-exact with OpenCV's cv::demosaicing including its border: raw pixels in, {R, G, B} out, one pixel per clock.
 `default_nettype none
 
-// docs/camera.md sections 3 and 4 are the specification. Five register stages (framing,
-// line-buffer read, window, means, output) advance on one enable, ce, high while the output
-// register is free or being taken; s_axis_tready is ce while the core waits for, receives or
-// drops a frame, and 0 during the 2W + 2 flush slots after a frame's last pixel. The output
-// stage repeats results for the border: output (x', y') leaves at slot (y' + 2) * W + x' + 2
-// with the result of column clamp(x', 1, W - 2), the fresh one for x' = 0 and otherwise the one
-// kept from the slot before (which, for x' = W-2 and W-1, is the row's last interior result).
+// docs/camera.md sections 3 and 4 are the specification. Five register stages (framing;
+// line-buffer read and window, both in window3x3 with three stored rows; means; output)
+// advance on one enable, ce, high while the output register is free or being taken;
+// s_axis_tready is ce while the core waits for, receives or drops a frame, and 0 during the
+// 2W + 2 flush slots after a frame's last pixel. The output stage repeats results for the
+// border: output (x', y') leaves at slot (y' + 2) * W + x' + 2 with the result of column
+// clamp(x', 1, W - 2), the fresh one for x' = 0 and otherwise the one kept from the slot before
+// (which, for x' = W-2 and W-1, is the row's last interior result).
 module camera_demosaic #(
-  parameter integer WIDTH  = 752, // largest frame width, 3..2047 (line buffer depth)
+  parameter integer WIDTH  = 752, // largest frame width, 3..1024 (line buffer depth)
   parameter integer HEIGHT = 480, // largest frame height, 3..1021
   parameter integer DATA_W = 10   // bits per raw pixel and per output channel, 8..16
 ) (
@@ -40,8 +41,8 @@ module camera_demosaic #(
   `include "helios_formats.vh"
 
   generate
-    if (WIDTH < 3 || WIDTH > 2047) begin : gen_bad_width
-      $error("camera_demosaic: WIDTH must be in 3..2047 (width_i has 11 bits)");
+    if (WIDTH < 3 || WIDTH > 1024) begin : gen_bad_width
+      $error("camera_demosaic: WIDTH must be in 3..1024");
     end
     if (HEIGHT < 3 || HEIGHT > 1021) begin : gen_bad_height
       $error("camera_demosaic: HEIGHT must be in 3..1021 (the flush rows need HEIGHT + 2 < 1024)");
@@ -108,32 +109,35 @@ module camera_demosaic #(
     .frame_err_o   (frame_err_o)
   );
 
-  // Stages 1 and 2: the window. The tag is {site, output control}: the site for the means, the
-  // rest for the output stage.
+  // Stages 1 and 2: the window (three stored rows; the slot's row choice). The tag is
+  // {site, output control, column}: the site for the means, the rest for the output stage.
   localparam integer OUT_TAG_W = 5;
-  wire                  win_valid;
-  wire [9*DATA_W-1:0]   win;
-  wire [OUT_TAG_W+1:0]  win_tag;
+  localparam integer WIN_TAG_W = OUT_TAG_W + 2 + ADDR_W;
+  wire                 win_valid;
+  wire [9*DATA_W-1:0]  win;
+  wire [WIN_TAG_W-1:0] win_tag;
 
-  camera_window #(
+  window3x3 #(
     .DATA_W(DATA_W),
     .WIDTH (WIDTH),
-    .ADDR_W(ADDR_W),
-    .TAG_W (OUT_TAG_W + 2)
+    .ROWS  (3),
+    .TAG_W (WIN_TAG_W)
   ) u_window (
     .clk         (clk),
     .rst         (rst),
     .ce_i        (ce),
     .in_valid_i  (it_valid),
-    .in_pix_i    (it_pix),
-    .in_addr_i   (it_addr),
+    .in_data_i   (it_pix),
+    .in_tag_i    ({it_col_red, it_row_red, it_out, it_user, it_last, it_fresh, it_keep, it_addr}),
     .in_wr_i     (it_wr),
     .in_top_i    (it_top),
-    .in_tag_i    ({it_col_red, it_row_red, it_out, it_user, it_last, it_fresh, it_keep}),
     .out_valid_o (win_valid),
     .out_window_o(win),
     .out_tag_o   (win_tag)
   );
+
+  // The column has done its work in the line buffer.
+  wire unused_win_addr = ^win_tag[ADDR_W-1:0];
 
   // Stage 3: means; the site select follows combinationally.
   wire                 px_valid;
@@ -149,9 +153,9 @@ module camera_demosaic #(
     .ce_i        (ce),
     .in_valid_i  (win_valid),
     .in_window_i (win),
-    .in_col_red_i(win_tag[OUT_TAG_W+1]),
-    .in_row_red_i(win_tag[OUT_TAG_W]),
-    .in_tag_i    (win_tag[OUT_TAG_W-1:0]),
+    .in_col_red_i(win_tag[WIN_TAG_W-1]),
+    .in_row_red_i(win_tag[WIN_TAG_W-2]),
+    .in_tag_i    (win_tag[ADDR_W +: OUT_TAG_W]),
     .out_valid_o (px_valid),
     .out_rgb_o   (px_rgb),
     .out_tag_o   (px_tag)

@@ -9,7 +9,7 @@
 // older frame's slots. The geometry comes from width_i/height_i, sampled with the tuser beat; a
 // beat that breaks the framing cuts the frame: it produces no more slots, and no flush.
 module camera_demosaic_ctrl #(
-  parameter integer WIDTH  = 752, // largest frame width, 3..2047 (line buffer depth)
+  parameter integer WIDTH  = 752, // largest frame width, 3..1024 (line buffer depth)
   parameter integer HEIGHT = 480, // largest frame height, 3..1021
   parameter integer DATA_W = 10,  // bits per raw pixel
   parameter integer ADDR_W = 10,  // column bits, $clog2(WIDTH)
@@ -107,16 +107,7 @@ module camera_demosaic_ctrl #(
   wire accepting = (state_q != S_FLUSH);
   wire hs        = s_axis_tvalid && ce_i && accepting;
 
-  // The largest build takes every width_i the port can carry: no comparison (a constant one).
-  wire w_le_max;
-  generate
-    if (WIDTH == 2047) begin : gen_w_any
-      assign w_le_max = 1'b1;
-    end else begin : gen_w_cmp
-      assign w_le_max = (width_i <= WIDTH_MAX);
-    end
-  endgenerate
-  wire       size_ok   = (width_i >= 11'd3) && w_le_max &&
+  wire       size_ok   = (width_i >= 11'd3) && (width_i <= WIDTH_MAX) &&
                          (height_i >= 10'd3) && (height_i <= HEIGHT_MAX);
   wire [10:0] w_m1     = width_i - 11'd1;
   wire [9:0]  h_m1     = height_i - 10'd1;
@@ -131,6 +122,8 @@ module camera_demosaic_ctrl #(
   wire last_pixel = at_x_last && (sy_q == y_last_q);
   wire last_slot  = (sx_q == COL_1) && (sy_q == y_last_q + ROW_3);
 
+  reg emit;  // the slot (sx_q, sy_q) of the open frame leaves, and the raster advances
+
   always @(*) begin
     state_d      = state_q;
     sx_d         = sx_q;
@@ -140,6 +133,7 @@ module camera_demosaic_ctrl #(
     rx_d         = rx_q;
     ry_d         = ry_q;
     err_set      = 5'b00000;
+    emit         = 1'b0;
     item_valid_d = 1'b0;
     item_pix_d   = item_pix_q;
     item_addr_d  = item_addr_q;
@@ -148,11 +142,7 @@ module camera_demosaic_ctrl #(
     case (state_q)
       S_FLUSH: begin
         if (ce_i) begin
-          item_valid_d = 1'b1;
-          item_addr_d  = sx_q;
-          item_tag_d   = slot_tag(sx_q, sy_q, y_last_q, rx_q, ry_q);
-          sx_d         = sx_next;
-          sy_d         = sy_next;
+          emit = 1'b1;
           if (last_slot) state_d = S_IDLE;
         end
       end
@@ -172,6 +162,7 @@ module camera_demosaic_ctrl #(
               err_set[FRAME_ERR_EOL_EARLY_LSB] = 1'b1;
               state_d = S_DROP;
             end else begin
+              // Slot (0, 0) of the new frame, tagged with its settings.
               item_valid_d = 1'b1;
               item_pix_d   = s_axis_tdata;
               item_addr_d  = {ADDR_W{1'b0}};
@@ -190,18 +181,22 @@ module camera_demosaic_ctrl #(
               err_set[FRAME_ERR_EOL_LATE_LSB]  = !s_axis_tlast;
               state_d = S_DROP;
             end else begin
-              item_valid_d = 1'b1;
-              item_pix_d   = s_axis_tdata;
-              item_addr_d  = sx_q;
-              item_tag_d   = slot_tag(sx_q, sy_q, y_last_q, rx_q, ry_q);
-              sx_d         = sx_next;
-              sy_d         = sy_next;
+              emit       = 1'b1;
+              item_pix_d = s_axis_tdata;
               if (last_pixel) state_d = S_FLUSH;
             end
           end
         end
       end
     endcase
+
+    if (emit) begin
+      item_valid_d = 1'b1;
+      item_addr_d  = sx_q;
+      item_tag_d   = slot_tag(sx_q, sy_q, y_last_q, rx_q, ry_q);
+      sx_d         = sx_next;
+      sy_d         = sy_next;
+    end
 
     err_d = (err_clear_i ? 5'b00000 : err_q) | err_set;
   end

@@ -9,7 +9,7 @@
 // Every stage after the sensor interface takes one pixel per clock; s_axis_tready of each
 // depends combinationally on the next stage's, back to the sensor interface's FIFO.
 module camera_front #(
-  parameter integer WIDTH           = 752, // largest frame width, 3..2047
+  parameter integer WIDTH           = 752, // largest frame width, 3..1024
   parameter integer HEIGHT          = 480, // largest frame height, 3..1021
   parameter integer DATA_W          = 10,  // pixel bits through the chain: 10, or 8 (DOUT[9:2])
   parameter integer FIFO_DEPTH_LOG2 = 5    // log2 of the sensor interface's FIFO entries, 2..10

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// {R, G, B} pixels of DATA_W bits per channel to RGB565 by truncation (the top 5, 6, 5 bits), one pixel per clock.
+// Packs {R, G, B} pixels of DATA_W bits per channel into RGB565 by truncation (the top 5, 6, 5 bits), one pixel per clock.
 `default_nettype none
 
 // docs/camera.md section 6: round toward zero, the conversion the RGB runs of the system use

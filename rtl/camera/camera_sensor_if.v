@@ -10,8 +10,8 @@
 // sensor sent exactly the expected size; at the first fault the frame is cut (nothing more of
 // it is delivered) and the downstream framers see it as a frame cut short.
 module camera_sensor_if #(
-  parameter integer WIDTH           = 752, // largest line, 1..2047 (the MT9V022 array is 752 wide)
-  parameter integer HEIGHT          = 480, // largest frame height, 1..1023
+  parameter integer WIDTH           = 752, // largest line, 1..1024 (the MT9V022 array is 752 wide)
+  parameter integer HEIGHT          = 480, // largest frame height, 1..1021
   parameter integer DATA_W          = 10,  // output bits: 10, or 8 for DOUT[9:2]
   parameter integer FIFO_DEPTH_LOG2 = 5    // log2 of the output FIFO's entries, 2..10
 ) (
@@ -48,11 +48,11 @@ module camera_sensor_if #(
   `include "helios_formats.vh"
 
   generate
-    if (WIDTH < 1 || WIDTH > 2047) begin : gen_bad_width
-      $error("camera_sensor_if: WIDTH must be in 1..2047 (width_i has 11 bits)");
+    if (WIDTH < 1 || WIDTH > 1024) begin : gen_bad_width
+      $error("camera_sensor_if: WIDTH must be in 1..1024 (the camera chain's limit)");
     end
-    if (HEIGHT < 1 || HEIGHT > 1023) begin : gen_bad_height
-      $error("camera_sensor_if: HEIGHT must be in 1..1023 (height_i has 10 bits)");
+    if (HEIGHT < 1 || HEIGHT > 1021) begin : gen_bad_height
+      $error("camera_sensor_if: HEIGHT must be in 1..1021 (the camera chain's limit)");
     end
     if (DATA_W != 8 && DATA_W != 10) begin : gen_bad_data
       $error("camera_sensor_if: DATA_W must be 8 or 10");
@@ -137,24 +137,8 @@ module camera_sensor_if #(
   reg              lost;                // a pushed pixel that finds the FIFO full
   wire             fifo_ready;
 
-  // The largest build takes every width_i the port can carry: no comparison (a constant one).
-  wire w_le_max;
-  generate
-    if (WIDTH == 2047) begin : gen_w_any
-      assign w_le_max = 1'b1;
-    end else begin : gen_w_cmp
-      assign w_le_max = (width_i <= WIDTH_MAX);
-    end
-  endgenerate
-  wire h_le_max;
-  generate
-    if (HEIGHT == 1023) begin : gen_h_any
-      assign h_le_max = 1'b1;
-    end else begin : gen_h_cmp
-      assign h_le_max = (height_i <= HEIGHT_MAX);
-    end
-  endgenerate
-  wire       size_ok = (width_i >= 11'd1) && w_le_max && (height_i >= 10'd1) && h_le_max;
+  wire       size_ok = (width_i >= 11'd1) && (width_i <= WIDTH_MAX) &&
+                       (height_i >= 10'd1) && (height_i <= HEIGHT_MAX);
   wire [9:0] lines_sat_h = (lines_q > {1'b0, SIZE_H_SAT}) ? SIZE_H_SAT : lines_q[9:0];
 
   // One sample, in the order of section 2.1: line end, frame end, frame start, pixel. The

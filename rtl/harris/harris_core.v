@@ -105,9 +105,10 @@ module harris_core #(
   wire [71:0]      pix_win;
   wire [TAG_W-1:0] pix_win_tag;
 
-  harris_window3x3 #(
+  window3x3 #(
     .DATA_W(8),
     .WIDTH (WIDTH),
+    .ROWS  (2),
     .TAG_W (TAG_W)
   ) u_pixel_window (
     .clk         (clk),
@@ -116,6 +117,8 @@ module harris_core #(
     .in_valid_i  (item_valid),
     .in_data_i   (item_pix),
     .in_tag_i    (item_tag),
+    .in_wr_i     (1'b1),
+    .in_top_i    (1'b1),
     .out_valid_o (pix_win_valid),
     .out_window_o(pix_win),
     .out_tag_o   (pix_win_tag)
@@ -165,9 +168,10 @@ module harris_core #(
   wire [9*43-1:0]  g_win;
   wire [TAG_W-1:0] g_win_tag;
 
-  harris_window3x3 #(
+  window3x3 #(
     .DATA_W(43),
     .WIDTH (WIDTH),
+    .ROWS  (2),
     .TAG_W (TAG_W)
   ) u_product_window (
     .clk         (clk),
@@ -176,6 +180,8 @@ module harris_core #(
     .in_valid_i  (prod_valid),
     .in_data_i   (prod_g),
     .in_tag_i    (prod_tag),
+    .in_wr_i     (1'b1),
+    .in_top_i    (1'b1),
     .out_valid_o (g_win_valid),
     .out_window_o(g_win),
     .out_tag_o   (g_win_tag)
@@ -228,9 +234,10 @@ module harris_core #(
   wire [9*13-1:0]  s_win;
   wire [TAG_W-1:0] s_win_tag;
 
-  harris_window3x3 #(
+  window3x3 #(
     .DATA_W(13),
     .WIDTH (WIDTH),
+    .ROWS  (2),
     .TAG_W (TAG_W)
   ) u_strength_window (
     .clk         (clk),
@@ -239,6 +246,8 @@ module harris_core #(
     .in_valid_i  (resp_valid),
     .in_data_i   (resp_strength),
     .in_tag_i    (resp_tag),
+    .in_wr_i     (1'b1),
+    .in_top_i    (1'b1),
     .out_valid_o (s_win_valid),
     .out_window_o(s_win),
     .out_tag_o   (s_win_tag)
