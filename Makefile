@@ -30,7 +30,7 @@ test: build
 lint: deps configure format-check
 	cmake --build $(BUILD) -j$(JOBS) --target lint
 
-# Resource table per core for FAMILY (xc7, or xc4v for the thesis's Virtex-4).
+# Resource table per core for FAMILY (xc7; xc4v for the thesis's Virtex-4, xc3s for the AVT's Spartan-3).
 synth: deps configure
 	cmake --build $(BUILD) -j$(JOBS) --target synth_$(FAMILY)
 

@@ -10,14 +10,14 @@
 # module per file). A variant with MODEL becomes the static library helios_model_<MODEL> (class
 # <MODEL>, header <MODEL>.h), which a test links when it uses that model; every variant is linted
 # (target lint); the variant with default parameters, and any with SYNTH, is synthesized
-# (targets synth_xc7, synth_xc4v).
+# (targets synth_xc7, synth_xc4v, synth_xc3s).
 
 get_filename_component(HELIOS_ROOT "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
 set(HELIOS_RTL_DIR "${HELIOS_ROOT}/rtl")
 set(HELIOS_VLT "${HELIOS_ROOT}/rtl/lint.vlt")
 set(HELIOS_LINT_DIR "${CMAKE_BINARY_DIR}/lint")
 set(HELIOS_SYNTH_DIR "${CMAKE_BINARY_DIR}/synth")
-set(HELIOS_SYNTH_FAMILIES xc7 xc4v)
+set(HELIOS_SYNTH_FAMILIES xc7 xc4v xc3s)
 file(MAKE_DIRECTORY "${HELIOS_LINT_DIR}")
 
 find_program(HELIOS_YOSYS yosys REQUIRED)
@@ -89,7 +89,7 @@ function(helios_core top)
 endfunction()
 
 # After every area has registered its cores: one lint command per variant, one synthesis command
-# per synthesized variant and family, and the lint, synth_xc7 and synth_xc4v targets.
+# per synthesized variant and family, and the lint, synth_xc7, synth_xc4v and synth_xc3s targets.
 function(helios_rtl_targets)
     get_property(variants GLOBAL PROPERTY HELIOS_CORE_VARIANTS)
     set(stamps "")
