@@ -31,6 +31,15 @@ inline uint64_t cycle_budget(const StallConfig& stall, uint64_t beats) {
     return static_cast<uint64_t>(2.0 * static_cast<double>(beats) / share) + 100000;
 }
 
+// One cycle of err_clear_i, then one to see its effect.
+template <class Model>
+void pulse_err_clear(Sim<Model>& sim) {
+    sim.dut().err_clear_i = 1;
+    sim.tick();
+    sim.dut().err_clear_i = 0;
+    sim.tick();
+}
+
 template <class Model>
 using InData = std::remove_reference_t<decltype(std::declval<Model&>().s_axis_tdata)>;
 template <class Model>

@@ -309,10 +309,7 @@ TEST(DemosaicErrors, EachFlagAndClear) {
         HELIOS_EXPECT_SCOREBOARD(b.scoreboard());
         EXPECT_EQ(b.dut().frame_err_o, c.flag);
         EXPECT_EQ(b.model().frame_err(), c.flag);
-        b.dut().err_clear_i = 1;
-        b.sim().tick();
-        b.dut().err_clear_i = 0;
-        b.sim().tick();
+        pulse_err_clear(b.sim());
         EXPECT_EQ(b.dut().frame_err_o, 0);
     }
 }

@@ -246,10 +246,7 @@ TEST(SensorOverflow, ALostPixelCutsItsFrame) {
     };
     for (size_t i = 0; i < 128 + cut; ++i) EXPECT_TRUE(same(i, i)) << "beat " << i;
     for (size_t i = 0; i < 2 * 128; ++i) EXPECT_TRUE(same(128 + cut + i, 2 * 128 + i)) << i;
-    b.dut().err_clear_i = 1;
-    b.sim().tick();
-    b.dut().err_clear_i = 0;
-    b.sim().tick();
+    pulse_err_clear(b.sim());
     EXPECT_EQ(b.dut().overflow_o, 0);
     EXPECT_EQ(b.dut().bad_frames_o, 0);
     EXPECT_EQ(b.dut().frames_o, 3);
@@ -287,10 +284,7 @@ TEST(SensorErrors, ClearResetsFlagsAndCountsButNotFrames) {
     expect_status(b.dut(), m);
     // width_i = 0 used the 752 maximum, so every line of the second frame was short.
     EXPECT_EQ(m.frame_err(), hfr::kErrSize | hfr::kErrEolEarly);
-    b.dut().err_clear_i = 1;
-    b.sim().tick();
-    b.dut().err_clear_i = 0;
-    b.sim().tick();
+    pulse_err_clear(b.sim());
     EXPECT_EQ(b.dut().frame_err_o, 0);
     EXPECT_EQ(b.dut().bad_frames_o, 0);
     EXPECT_EQ(b.dut().bad_lines_o, 0);

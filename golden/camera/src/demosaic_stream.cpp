@@ -13,11 +13,10 @@ namespace hfr = formats::framing;
 
 DemosaicStreamModel::DemosaicStreamModel(int max_width, int max_height, int bits)
     : max_w_(max_width), max_h_(max_height), bits_(bits) {
-    if (max_width < 3 || max_width > 2047 || max_height < 3 || max_height > 1021 || bits < 8 ||
+    if (max_width < 3 || max_width > 1024 || max_height < 3 || max_height > 1021 || bits < 8 ||
         bits > 16)
         throw std::invalid_argument(
-            "DemosaicStreamModel: WIDTH 3..2047, HEIGHT 3..1021, "
-            "DATA_W 8..16");
+            "DemosaicStreamModel: WIDTH 3..1024, HEIGHT 3..1021, DATA_W 8..16");
 }
 
 int DemosaicStreamModel::cut_outputs(int accepted, int width) {

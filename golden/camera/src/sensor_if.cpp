@@ -22,9 +22,9 @@ constexpr int kLineCountMax = 4095;
 
 SensorIfModel::SensorIfModel(int max_width, int max_height, int bits)
     : max_w_(max_width), max_h_(max_height), bits_(bits), w_(max_width), h_(max_height) {
-    if (max_width < 1 || max_width > 2047 || max_height < 1 || max_height > 1023 ||
+    if (max_width < 1 || max_width > 1024 || max_height < 1 || max_height > 1021 ||
         (bits != 8 && bits != 10))
-        throw std::invalid_argument("SensorIfModel: WIDTH 1..2047, HEIGHT 1..1023, DATA_W 8 or 10");
+        throw std::invalid_argument("SensorIfModel: WIDTH 1..1024, HEIGHT 1..1021, DATA_W 8 or 10");
 }
 
 void SensorIfModel::bump(uint32_t& counter) {

@@ -67,14 +67,20 @@ TEST(CameraOpenCV, PhotographsInEveryPatternAgreeEverywhere) {
 }
 
 TEST(CameraOpenCV, GrayPhotographsAsRawFramesAgreeEverywhere) {
+    long pixels = 0, differing = 0;
     for (const char* f : {"aero1_640x480.png", "aero3_640x480.png", "aero1_crop_61x23.png",
                           "aero1_crop_17x9.png"}) {
         const cv::Mat raw = load_gray(f);
         for (P p : kAllPatterns) {
             const Diff d = compare(raw, p);
             EXPECT_EQ(d.interior + d.border, 0) << f << " as " << pattern_name(p);
+            differing += d.interior + d.border;
+            pixels += d.pixels;
         }
     }
+    std::cout << "[ opencv ] gray photographs as raw frames: " << pixels << " pixels, " << differing
+              << " differ\n";
+    EXPECT_EQ(pixels, 4L * (2 * 640 * 480 + 61 * 23 + 17 * 9));
 }
 
 TEST(CameraOpenCV, RandomFlatAndOddSizesAgreeEverywhere) {
@@ -100,6 +106,7 @@ TEST(CameraOpenCV, RandomFlatAndOddSizesAgreeEverywhere) {
         }
     std::cout << "[ opencv ] random, flat, odd sizes: " << pixels << " pixels, " << differing
               << " differ\n";
+    EXPECT_EQ(pixels, 8853480L);
 }
 
 }  // namespace
