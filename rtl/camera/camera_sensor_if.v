@@ -275,7 +275,7 @@ module camera_sensor_if #(
                 hold_d        = 1'b0;
               end
             end else if ((x_cur < {1'b0, w_d}) && (state_d == S_FRAME)) begin
-              if (x_cur == {1'b0, w_d} - 12'd1) begin
+              if (x_cur == {1'b0, w_d - 11'd1}) begin
                 hold_d      = 1'b1;
                 hold_data_d = d_pix;
                 hold_user_d = (lines_cur == 11'd1) && (x_cur == 12'd0);

@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <iostream>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -150,6 +153,63 @@ TEST(CameraGolden, FrontIsDemosaicBalancePack) {
                                    hg::balance_channel(p.g, 256, 10),
                                    hg::balance_channel(p.b, 450, 10)};
             EXPECT_EQ(front[static_cast<size_t>(y * 11 + x)], hg::to_rgb565(balanced, 10));
+        }
+}
+
+}  // namespace
+
+namespace {
+
+// docs/camera.md section 8.5: how far the raw chain's RGB565 frame is from the RGB565 frame of the
+// RGB image itself (the system's RGB runs), in the gray the Harris core sees. Deterministic,
+// so asserted at the measured figures.
+struct GrayError {
+    long pixels = 0;
+    long equal_words = 0;
+    double mean_abs = 0;
+    int max_abs = 0;
+};
+
+GrayError chain_error(const cv::Mat& rgb, P p) {
+    const std::vector<uint16_t> raw_run = hg::camera_front(hg::bayer_mosaic(rgb, p), p, {}, 8);
+    const std::vector<uint16_t> rgb_run = hg::rgb888_to_rgb565(rgb);
+    GrayError e;
+    long sum = 0;
+    for (size_t i = 0; i < raw_run.size(); ++i) {
+        const int d = std::abs(static_cast<int>(hg::rgb565_to_gray(raw_run[i])) -
+                               static_cast<int>(hg::rgb565_to_gray(rgb_run[i])));
+        sum += d;
+        e.max_abs = std::max(e.max_abs, d);
+        e.equal_words += raw_run[i] == rgb_run[i];
+    }
+    e.pixels = static_cast<long>(raw_run.size());
+    e.mean_abs = static_cast<double>(sum) / static_cast<double>(e.pixels);
+    return e;
+}
+
+TEST(CameraGolden, RawChainAgainstTheRgbImage) {
+    struct Measured {
+        long equal_words;
+        double mean_abs;  // to 1e-4
+        int max_abs;
+    };
+    // Per pattern RGGB, GRBG, GBRG, BGGR.
+    const std::vector<std::pair<cv::Mat, std::vector<Measured>>> cases = {
+        {helios::camera_scenes::fruits(),
+         {{5211, 3.2205, 79}, {5149, 3.2354, 108}, {5199, 3.2407, 99}, {5168, 3.2348, 91}}},
+        {helios::camera_scenes::aero1_rgb(),
+         {{101855, 2.7121, 61}, {101724, 2.7098, 58}, {101443, 2.7144, 59}, {101735, 2.7117, 59}}}};
+    for (const auto& [rgb, measured] : cases)
+        for (size_t k = 0; k < kAllPatterns.size(); ++k) {
+            const P p = kAllPatterns[k];
+            const GrayError e = chain_error(rgb, p);
+            std::cout << "[ chain ] " << rgb.cols << "x" << rgb.rows << " "
+                      << helios::formats::camera::pattern_name(p) << ": " << e.equal_words << " of "
+                      << e.pixels << " words equal, gray |error| mean " << e.mean_abs << " max "
+                      << e.max_abs << "\n";
+            EXPECT_EQ(e.equal_words, measured[k].equal_words);
+            EXPECT_NEAR(e.mean_abs, measured[k].mean_abs, 1e-4);
+            EXPECT_EQ(e.max_abs, measured[k].max_abs);
         }
 }
 
