@@ -160,7 +160,7 @@ TEST(CameraGolden, FrontIsDemosaicBalancePack) {
 
 namespace {
 
-// docs/camera.md section 8.5: how far the raw chain's RGB565 frame is from the RGB565 frame of the
+// docs/camera.md section 8.4: how far the raw chain's RGB565 frame is from the RGB565 frame of the
 // RGB image itself (the system's RGB runs), in the gray the Harris core sees. Deterministic,
 // so asserted at the measured figures.
 struct GrayError {
