@@ -185,6 +185,95 @@ std::vector<uint32_t> select_features(const std::vector<uint16_t>& strength,
     return words;
 }
 
+namespace {
+
+// Sections 1.1 to 1.5 as one pass over the rows, for harris(): the same integer arithmetic as
+// harris_planes, in the widths section 1 proves sufficient (every intermediate fits an int32),
+// with three-row rings instead of full-frame planes and no range checks (harris_planes keeps
+// them, and the test HarrisFast.EqualsThePlanesOnEveryPixel ties the two together). Rows are
+// contiguous arrays indexed by x, so the compiler vectorises every inner loop.
+std::vector<uint16_t> strength_rows(const cv::Mat& gray8) {
+    const int W = gray8.cols;
+    const int H = gray8.rows;
+    const size_t w = static_cast<size_t>(W);
+    std::vector<uint16_t> strength(w * static_cast<size_t>(H), 0);
+
+    // Per row r: dxr[x] = I(x+1, r) - I(x-1, r) and its square >> 4 (x = 1..W-2).
+    // Per product row y: dyr[x] = I(x, y-1) - I(x, y+1) and its square >> 4 (x = 0..W-1).
+    // The gradient products of row y then need dx of rows y-1, y, y+1 and dy of row y only.
+    std::vector<int32_t> dx_ring(3 * w, 0), qx_ring(3 * w, 0);
+    std::vector<int32_t> dy(w, 0), qy(w, 0);
+    // gxx, gyy, gxy of the last three product rows (section 1.2), and their column sums.
+    std::vector<int32_t> pxx(3 * w, 0), pyy(3 * w, 0), pxy_ring(3 * w, 0);
+    std::vector<int32_t> cxx(w, 0), cyy(w, 0), cxy(w, 0);
+
+    auto row_diffs = [&](int r) {
+        const uint8_t* I = gray8.ptr<uint8_t>(r);
+        int32_t* d = &dx_ring[static_cast<size_t>(r % 3) * w];
+        int32_t* q = &qx_ring[static_cast<size_t>(r % 3) * w];
+        for (int x = 1; x <= W - 2; ++x) {
+            const int32_t v = static_cast<int32_t>(I[x + 1]) - static_cast<int32_t>(I[x - 1]);
+            d[x] = v;
+            q[x] = (v * v) >> 4;
+        }
+    };
+    row_diffs(0);
+    row_diffs(1);
+
+    for (int y = 1; y <= H - 2; ++y) {
+        row_diffs(y + 1);
+        const uint8_t* up = gray8.ptr<uint8_t>(y - 1);
+        const uint8_t* down = gray8.ptr<uint8_t>(y + 1);
+        for (int x = 0; x < W; ++x) {
+            const int32_t v = static_cast<int32_t>(up[x]) - static_cast<int32_t>(down[x]);
+            dy[x] = v;
+            qy[x] = (v * v) >> 4;
+        }
+        const int32_t* dxm = &dx_ring[static_cast<size_t>((y - 1) % 3) * w];
+        const int32_t* dx0 = &dx_ring[static_cast<size_t>(y % 3) * w];
+        const int32_t* dxp = &dx_ring[static_cast<size_t>((y + 1) % 3) * w];
+        const int32_t* qxm = &qx_ring[static_cast<size_t>((y - 1) % 3) * w];
+        const int32_t* qx0 = &qx_ring[static_cast<size_t>(y % 3) * w];
+        const int32_t* qxp = &qx_ring[static_cast<size_t>((y + 1) % 3) * w];
+        int32_t* gxx = &pxx[static_cast<size_t>(y % 3) * w];
+        int32_t* gyy = &pyy[static_cast<size_t>(y % 3) * w];
+        int32_t* gxy = &pxy_ring[static_cast<size_t>(y % 3) * w];
+        for (int x = 1; x <= W - 2; ++x) {
+            gxx[x] = qxm[x] + qx0[x] + qxp[x];
+            gyy[x] = qy[x - 1] + qy[x] + qy[x + 1];
+            const int32_t p = (dxm[x] + dxp[x]) * (dy[x - 1] + dy[x + 1]) + 2 * dx0[x] * dy[x];
+            gxy[x] = p / 32;  // toward zero (section 1.2)
+        }
+        // Window sums and response for row yc = y - 1 once its three product rows exist.
+        const int yc = y - 1;
+        if (yc < 2 || yc > H - 3) continue;
+        const size_t r0 = static_cast<size_t>((yc - 1) % 3) * w;
+        const size_t r1 = static_cast<size_t>(yc % 3) * w;
+        const size_t r2 = static_cast<size_t>((yc + 1) % 3) * w;
+        for (int x = 1; x <= W - 2; ++x) {
+            cxx[x] = pxx[r0 + x] + pxx[r1 + x] + pxx[r2 + x];
+            cyy[x] = pyy[r0 + x] + pyy[r1 + x] + pyy[r2 + x];
+            cxy[x] = pxy_ring[r0 + x] + pxy_ring[r1 + x] + pxy_ring[r2 + x];
+        }
+        uint16_t* out = &strength[static_cast<size_t>(yc) * w];
+        for (int x = 2; x <= W - 3; ++x) {
+            const int32_t sxx = cxx[x - 1] + cxx[x] + cxx[x + 1];
+            const int32_t syy = cyy[x - 1] + cyy[x] + cyy[x + 1];
+            const int32_t sxy = cxy[x - 1] + cxy[x] + cxy[x + 1];
+            const int32_t a = sxx >> 5;
+            const int32_t b = syy >> 5;
+            const int32_t c = sxy / 32;  // toward zero (section 1.4)
+            const int32_t det = a * b - c * c;
+            const int32_t tr = a + b;
+            const int32_t r = det - ((41 * tr * tr) >> 10);
+            out[x] = static_cast<uint16_t>(r > 0 ? r >> 11 : 0);
+        }
+    }
+    return strength;
+}
+
+}  // namespace
+
 HarrisFrame harris(const cv::Mat& gray8, const HarrisConfig& cfg) {
     validate_harris_input(gray8);
     if (gray8.cols != cfg.width || gray8.rows != cfg.height) {
@@ -197,12 +286,11 @@ HarrisFrame harris(const cv::Mat& gray8, const HarrisConfig& cfg) {
         throw std::invalid_argument("helios::golden::harris: threshold " +
                                     std::to_string(cfg.threshold) + " does not fit 13 bits");
     }
-    HarrisPlanes planes = harris_planes(gray8);
     HarrisFrame frame;
     frame.width = cfg.width;
     frame.height = cfg.height;
-    frame.features = select_features(planes.strength, cfg);
-    frame.strength = std::move(planes.strength);
+    frame.strength = strength_rows(gray8);
+    frame.features = select_features(frame.strength, cfg);
     return frame;
 }
 

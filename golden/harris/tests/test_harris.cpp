@@ -781,3 +781,50 @@ TEST(HarrisSymmetry, MirrorsExactWhereFloorAndTruncationDiffer) {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// The one-pass harris() against the literal, range-checked planes of section 1.
+// ---------------------------------------------------------------------------------------
+
+namespace {
+
+void expect_fast_equals_planes(const cv::Mat& img, const std::string& what) {
+    const hg::HarrisPlanes p = hg::harris_planes(img);
+    const hg::HarrisFrame f = hg::harris(img, {img.cols, img.rows, 0, false});
+    ASSERT_EQ(f.strength.size(), p.strength.size()) << what;
+    size_t differ = 0, first = 0;
+    for (size_t i = 0; i < p.strength.size(); ++i)
+        if (f.strength[i] != p.strength[i] && differ++ == 0) first = i;
+    EXPECT_EQ(differ, 0u) << what << ": first at x " << first % img.cols << ", y "
+                          << first / img.cols << ": " << f.strength[first] << " vs planes "
+                          << p.strength[first];
+}
+
+}  // namespace
+
+TEST(HarrisFast, EqualsThePlanesOnEveryPixel) {
+    for (const char* name : {"aero1_640x480.png", "aero3_640x480.png", "aero1_crop_61x23.png",
+                             "aero1_crop_17x9.png"}) {
+        const cv::Mat img =
+            cv::imread(std::string(HELIOS_VECTORS_DIR) + "/" + name, cv::IMREAD_GRAYSCALE);
+        ASSERT_FALSE(img.empty()) << name;
+        expect_fast_equals_planes(img, name);
+    }
+    // The extreme patterns reach the bounds of every intermediate (HarrisWidths above).
+    for (int kind = 0; kind <= 6; ++kind)
+        for (auto [W, H] : {std::pair{64, 32}, std::pair{5, 5}, std::pair{17, 9}}) {
+            expect_fast_equals_planes(pattern(W, H, kind), "pattern " + std::to_string(kind));
+            expect_fast_equals_planes(255 - pattern(W, H, kind),
+                                      "inverted pattern " + std::to_string(kind));
+        }
+    // Noise at the largest geometry and odd sizes, raw and blurred.
+    std::mt19937 rng(17);
+    for (int t = 0; t < 12; ++t) {
+        const int W = t == 0 ? hg::kHarrisMaxWidth : 5 + static_cast<int>(rng() % 200);
+        const int H = t == 0 ? hg::kHarrisMaxHeight : 5 + static_cast<int>(rng() % 120);
+        cv::Mat img(H, W, CV_8UC1);
+        cv::randu(img, 0, 256);
+        if (t % 2) cv::GaussianBlur(img, img, cv::Size(3, 3), 0.8);
+        expect_fast_equals_planes(img, "noise " + std::to_string(W) + "x" + std::to_string(H));
+    }
+}

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // Bit-exact golden model of harris_core (docs/harris.md sections 1 and 2).
 //
-// Written from the specification only, as whole-frame loops over arrays: it models what the
-// core computes for one frame, not how the pipeline computes it (no line buffers, no
-// clock-by-clock behaviour, no stream errors of section 4).
+// Written from the specification only: it models what the core computes for one frame, not how
+// the pipeline computes it (no clock-by-clock behaviour, no stream errors of section 4).
+// harris_planes() is section 1 literally, every intermediate as a full-frame plane checked
+// against its stated range; harris() computes the same strengths in one pass over the rows,
+// fast enough to follow a camera (docs/performance.md), and a test holds the two equal.
 #pragma once
 
 #include <cstdint>
@@ -70,7 +72,8 @@ void validate_harris_input(const cv::Mat& gray8);
 // Sections 1.1 to 1.5 for one frame.
 HarrisPlanes harris_planes(const cv::Mat& gray8);
 
-// The whole core for one frame: strengths and feature words. Throws std::invalid_argument if
+// The whole core for one frame: strengths and feature words, the strengths equal to
+// harris_planes(gray8).strength on every pixel. Throws std::invalid_argument if
 // the image is invalid, if its size is not cfg.width x cfg.height, or threshold > 8191.
 HarrisFrame harris(const cv::Mat& gray8, const HarrisConfig& cfg);
 
