@@ -3,6 +3,7 @@
 #include "helios/golden/tm.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -51,7 +52,7 @@ uint32_t tm_ssd(const cv::Mat& tmpl, const cv::Mat& search, TmFeature f, const T
     return s;
 }
 
-TmFrame tm_match(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
+TmFrame tm_match_literal(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
                  const TmConfig& cfg) {
     check_image(tmpl, "template");
     check_image(search, "search");
@@ -87,6 +88,103 @@ TmFrame tm_match(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<T
         for (int k = 0; k < 4; ++k) {
             if (nu[k] < a.u_lo || nu[k] > a.u_hi || nv[k] < a.v_lo || nv[k] > a.v_hi) continue;
             p.ssd_nbr[k] = tm_ssd(tmpl, search, f, a, nu[k], nv[k]);
+            p.nbr_valid |= static_cast<uint8_t>(1u << k);
+        }
+        out.pairs.push_back(p);
+    }
+    return out;
+}
+
+namespace {
+
+// The SSD of every window of one feature's search area at once, for tm_match: the search area
+// (the rows and columns its valid windows cover) and the template as 16-bit rows, and for each
+// template pixel (i, j) one pass over the 64 window columns u of a window row v. Each pass is
+// a contiguous loop the compiler vectorises; the sums are the exact integers of section 2 (a
+// squared difference is at most 65025, a window's SSD at most 4,161,600, so int32 holds every
+// partial sum). Windows beyond u_hi or v_hi are computed from the zero padding and never read.
+constexpr int kPadCols = kTmSearchCols + kTmTemplate;  // u + j < 64 + 8
+
+struct SearchWorkspace {
+    std::array<int16_t, kTmSearchRows * kPadCols> area{};
+    std::array<int32_t, kTmWindowsV * kTmSearchCols> ssd{};
+};
+
+[[gnu::target_clones("arch=x86-64-v4", "avx2", "default")]] void ssd_all_windows(
+    const int16_t* area, const int16_t* tmpl, int v_lo, int v_hi, int32_t* ssd) {
+    for (int v = v_lo; v <= v_hi; ++v) {
+        int32_t acc[kTmSearchCols] = {};
+        for (int i = 0; i < kTmTemplate; ++i) {
+            const int16_t* row = area + (v + i) * kPadCols;
+            for (int j = 0; j < kTmTemplate; ++j) {
+                const int32_t t = tmpl[i * kTmTemplate + j];
+                for (int u = 0; u < kTmSearchCols; ++u) {
+                    const int32_t d = row[u + j] - t;
+                    acc[u] += d * d;
+                }
+            }
+        }
+        for (int u = 0; u < kTmSearchCols; ++u) ssd[v * kTmSearchCols + u] = acc[u];
+    }
+}
+
+}  // namespace
+
+TmFrame tm_match(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
+                 const TmConfig& cfg) {
+    check_image(tmpl, "template");
+    check_image(search, "search");
+    TmFrame out;
+    out.pairs.reserve(feats.size());
+    auto ws = std::make_unique<SearchWorkspace>();
+    std::array<int16_t, kTmTemplate * kTmTemplate> t{};
+    for (const TmFeature& f : feats) {
+        if (f.x < 0 || f.y < 0 || f.x >= tmpl.cols || f.y >= tmpl.rows)
+            throw std::invalid_argument("tm_match: feature outside the template image");
+        const TmArea a = tm_area(f, cfg, tmpl.size(), search.size());
+        if (!a.matchable()) {
+            ++out.dropped;
+            continue;
+        }
+        for (int i = 0; i < kTmTemplate; ++i) {
+            const uint8_t* src = tmpl.ptr<uint8_t>(f.y - kTmAnchor + i) + (f.x - kTmAnchor);
+            for (int j = 0; j < kTmTemplate; ++j) t[i * kTmTemplate + j] = src[j];
+        }
+        // Only the pixels of valid windows are copied; the rest of the area stays as it was
+        // and feeds only windows that are never read.
+        const int c0 = a.u_lo, c1 = a.u_hi + kTmTemplate - 1;
+        for (int r = a.v_lo; r <= a.v_hi + kTmTemplate - 1; ++r) {
+            const uint8_t* src = search.ptr<uint8_t>(a.sy0 + r) + a.sx0;
+            int16_t* dst = ws->area.data() + r * kPadCols;
+            for (int c = c0; c <= c1; ++c) dst[c] = src[c];
+        }
+        ssd_all_windows(ws->area.data(), t.data(), a.v_lo, a.v_hi, ws->ssd.data());
+        const auto S = [&](int u, int v) {
+            return static_cast<uint32_t>(ws->ssd[static_cast<size_t>(v * kTmSearchCols + u)]);
+        };
+        // Strictly smaller wins, scanning v then u: ties go to the first window in raster order.
+        uint32_t best = UINT32_MAX;
+        int bu = 0, bv = 0;
+        for (int v = a.v_lo; v <= a.v_hi; ++v)
+            for (int u = a.u_lo; u <= a.u_hi; ++u) {
+                const uint32_t s = S(u, v);
+                if (s < best) {
+                    best = s;
+                    bu = u;
+                    bv = v;
+                }
+            }
+        TmPair p;
+        p.x = static_cast<uint32_t>(f.x);
+        p.y = static_cast<uint32_t>(f.y);
+        p.x2 = static_cast<uint32_t>(a.sx0 + bu + kTmAnchor);
+        p.y2 = static_cast<uint32_t>(a.sy0 + bv + kTmAnchor);
+        p.ssd = best;
+        const int nu[4] = {bu - 1, bu + 1, bu, bu};
+        const int nv[4] = {bv, bv, bv - 1, bv + 1};
+        for (int k = 0; k < 4; ++k) {
+            if (nu[k] < a.u_lo || nu[k] > a.u_hi || nv[k] < a.v_lo || nv[k] > a.v_hi) continue;
+            p.ssd_nbr[k] = S(nu[k], nv[k]);
             p.nbr_valid |= static_cast<uint8_t>(1u << k);
         }
         out.pairs.push_back(p);

@@ -174,3 +174,51 @@ TEST(TmGolden, ArgminMatchesOpenCvOnRealMotion) {
 }
 
 }  // namespace
+
+namespace {
+
+void expect_same_frame(const TmFrame& fast, const TmFrame& literal, const std::string& what) {
+    ASSERT_EQ(fast.dropped, literal.dropped) << what;
+    ASSERT_EQ(fast.pairs.size(), literal.pairs.size()) << what;
+    for (size_t i = 0; i < fast.pairs.size(); ++i)
+        ASSERT_EQ(fast.pairs[i], literal.pairs[i])
+            << what << ": pair " << i << " (feature " << literal.pairs[i].x << ","
+            << literal.pairs[i].y << ")";
+}
+
+}  // namespace
+
+// tm_match (every window of an area in one vectorised pass) against tm_match_literal (one
+// tm_ssd per window, sections 1 and 2 as written): every field of every record.
+TEST(TmFast, EqualsTheLiteralSearch) {
+    // A real pair: aero1 and a rotated, shifted copy, every Harris feature.
+    const cv::Mat a = load("aero1_640x480.png");
+    cv::Mat M = cv::getRotationMatrix2D({320, 240}, 1.5, 1.02);
+    M.at<double>(0, 2) += 4;
+    cv::Mat b;
+    cv::warpAffine(a, b, M, a.size());
+    expect_same_frame(tm_match(a, b, harris_features(a, 0)),
+                      tm_match_literal(a, b, harris_features(a, 0)), "aero1 warped");
+    // Random sizes (two images of one pair may differ), offsets, features on every border band
+    // and flat images where only the tie-break decides.
+    std::mt19937_64 rng(23);
+    for (int t = 0; t < 40; ++t) {
+        const int w1 = 8 + static_cast<int>(rng() % 150), h1 = 8 + static_cast<int>(rng() % 90);
+        const int w2 = t % 3 ? w1 : 8 + static_cast<int>(rng() % 150);
+        const int h2 = t % 3 ? h1 : 8 + static_cast<int>(rng() % 90);
+        cv::Mat t1 = noise(w1, h1, rng()), t2 = noise(w2, h2, rng());
+        if (t % 5 == 0) {
+            t1.setTo(77);
+            t2.setTo(77);
+        } else if (t % 2) {
+            cv::GaussianBlur(t1, t1, cv::Size(5, 5), 1.5);
+            cv::GaussianBlur(t2, t2, cv::Size(5, 5), 1.5);
+        }
+        std::vector<TmFeature> f;
+        for (int k = 0; k < 60; ++k)
+            f.push_back({static_cast<int>(rng() % w1), static_cast<int>(rng() % h1)});
+        const TmConfig cfg{static_cast<int>(rng() % 21) - 10, static_cast<int>(rng() % 11) - 5};
+        expect_same_frame(tm_match(t1, t2, f, cfg), tm_match_literal(t1, t2, f, cfg),
+                          "case " + std::to_string(t));
+    }
+}

@@ -4,6 +4,9 @@
 //
 // Whole-image loops written from the specification; nothing here mirrors the RTL's SRAM
 // traffic, PEs or timing (FIFO overflow, which depends on timing, is not modelled).
+// tm_match_literal() is sections 1 and 2 word for word (one tm_ssd per window); tm_match()
+// computes the same records with every window of a search area in one vectorised pass, fast
+// enough to follow a camera (docs/performance.md); a test holds the two equal.
 #pragma once
 
 #include <array>
@@ -59,6 +62,11 @@ uint32_t tm_ssd(const cv::Mat& tmpl, const cv::Mat& search, TmFeature f, const T
 // feature is inside the template image.
 TmFrame tm_match(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
                  const TmConfig& cfg = {});
+
+// The same frame, one tm_ssd call per window: the specification's own loop, kept as the
+// reference tm_match is tested against.
+TmFrame tm_match_literal(const cv::Mat& tmpl, const cv::Mat& search,
+                         const std::vector<TmFeature>& feats, const TmConfig& cfg = {});
 
 // Section 3: the end-of-frame marker of a frame's list (formats::tm packs the pairs).
 uint64_t tm_marker(const TmFrame& f);
