@@ -33,6 +33,14 @@ struct HsvBox {
 inline constexpr HsvBox kRedBox{true, 170, 10, 120, 255, 80, 255};
 inline constexpr HsvBox kCyanBox{true, 80, 100, 120, 255, 80, 255};
 
+// The largest frame the system top is built for (rtl/system's WIDTH and HEIGHT parameters) and
+// the smallest every core takes (the template matcher's 8x8 template). Every back end refuses
+// frames outside these, so that the golden models and the RTL accept the same inputs.
+inline constexpr int kMaxFrameWidth = 640;
+inline constexpr int kMaxFrameHeight = 480;
+inline constexpr int kMinFrameWidth = 8;
+inline constexpr int kMinFrameHeight = 8;
+
 // Every run-time setting of the vision hardware (docs/registers.md gives each its register).
 // The defaults reproduce the thesis.
 struct Settings {
@@ -70,9 +78,13 @@ struct Status {
 struct HardwareFrame {
     uint64_t index = 0;
     uint32_t features = 0;          // Harris features of this frame
-    std::optional<PairList> pairs;  // frame index-1's features matched in this frame
-    std::optional<std::vector<formats::Feature>> list;  // the priority queue's list of this frame
-    std::optional<color::StreakFrame> streaks;          // this frame's streaks
+    // Frame index-1's features matched in this frame; absent on frame 0 (no earlier features)
+    // and when Settings::features selects the priority queue.
+    std::optional<PairList> pairs;
+    // The priority queue's list of this frame; absent when the template matcher is selected.
+    std::optional<std::vector<formats::Feature>> list;
+    // This frame's streaks; absent when Settings::color_enable is false.
+    std::optional<color::StreakFrame> streaks;
     Status status;
     uint64_t cycles = 0;  // co-simulation: clock cycles the frame took (0 for a model)
 };
@@ -83,7 +95,9 @@ class Device {
 public:
     virtual ~Device() = default;
     virtual std::string name() const = 0;
-    // Takes effect from the next frame processed.
+    // Takes effect from the next frame processed. Throws std::invalid_argument (one line) for
+    // a setting the hardware cannot hold (a frame size outside kMin/kMaxFrame*, a threshold
+    // wider than its register).
     virtual void configure(const Settings& settings) = 0;
     // One camera frame (RGB565, raster order, settings.width x settings.height): the hardware
     // processes it and software collects what its interrupts announced.

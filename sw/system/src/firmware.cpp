@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: Apache-2.0
+// The main loop per frame: configure, process, estimate, decide the mode, send the setpoints.
+#include "helios/sw/system/firmware.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "helios/sw/estimation/subpixel.hpp"
+#include "helios/sw/pq/correlate.hpp"
+
+namespace helios::sw::system {
+
+const char* to_string(Mode m) {
+    return m == Mode::kHover ? "hover" : "track";
+}
+
+Firmware::Firmware(Device& device, FirmwareConfig config)
+    : device_(device),
+      cfg_(std::move(config)),
+      mode_(cfg_.start_mode),
+      hover_(cfg_.ransac),
+      target_(cfg_.target) {
+    if (cfg_.switching.acquire_frames < 1 || cfg_.switching.lose_frames < 1)
+        throw std::invalid_argument(
+            "helios::sw::system::Firmware: acquire_frames and lose_frames must be >= 1");
+}
+
+FrameRecord Firmware::step(std::span<const uint16_t> rgb565, int width, int height) {
+    Settings s = cfg_.settings;
+    s.width = width;
+    s.height = height;
+    // Registers are written only when something changed, as firmware would between frames.
+    if (!configured_ || *configured_ != s) {
+        device_.configure(s);
+        configured_ = s;
+    }
+    FrameRecord rec;
+    rec.frame = frame_;
+    rec.settings = s;
+    rec.hw = device_.process(rgb565);
+    run_hover(rec.hw, rec);
+    run_track(rec.hw, rec);
+    decide_mode(rec);
+    send_setpoint(rec);
+    ++frame_;
+    return rec;
+}
+
+void Firmware::run_hover(const HardwareFrame& hw, FrameRecord& rec) {
+    HoverRecord& h = rec.hover;
+    if (hw.pairs) {
+        h.ran = true;
+        h.points = cfg_.ransac.subpixel ? refine_subpixel(hw.pairs->pairs)
+                                        : integer_points(hw.pairs->pairs);
+        // The records (not the points) go in, so RANSAC refines them itself exactly as above.
+        hover_.push(std::span<const formats::tm::Pair>(hw.pairs->pairs));
+    } else if (hw.list) {
+        // Thesis 3.4.1: the priority queue's list of this frame correlated with the previous
+        // one by minimum distance; the first list has nothing to pair with.
+        h.ran = prev_list_.has_value();
+        if (prev_list_) {
+            const uint32_t min_dist = rec.settings.pq_min_dist;
+            for (const pq::Match& m : pq::correlate(*prev_list_, *hw.list, min_dist)) {
+                const formats::Feature& a = (*prev_list_)[m.prev];
+                const formats::Feature& b = (*hw.list)[m.cur];
+                h.points.push_back({static_cast<double>(a.x), static_cast<double>(a.y),
+                                    static_cast<double>(b.x), static_cast<double>(b.y)});
+            }
+        }
+        prev_list_ = *hw.list;
+        hover_.push(std::span<const PointPair>(h.points));
+    } else {
+        // No correspondences this frame: the accumulator holds still (an identity step).
+        hover_.push(std::span<const PointPair>{});
+    }
+    const RansacResult& r = hover_.last_ransac();
+    h.status = r.status;
+    h.estimate = r.estimate;
+    h.inliers = r.inliers;
+    h.sample = hover_.accumulator().last();
+    h.hold_pose = h.sample.cumulative.compose(hold_origin_.inverse());
+}
+
+void Firmware::run_track(const HardwareFrame& hw, FrameRecord& rec) {
+    TrackRecord& t = rec.track;
+    if (!hw.streaks) return;
+    t.ran = true;
+    t.components = color::connected_components(hw.streaks->streaks, cfg_.components);
+    for (const color::Component& c : t.components) {
+        if (c.color < 0 || c.color > 1 || c.mass < cfg_.target.min_mass) continue;
+        auto& best = t.dots[static_cast<std::size_t>(c.color)];
+        // The heaviest component of a colour is the dot; equal masses keep the first.
+        if (!best || c.mass > best->mass) best = c;
+    }
+    t.target = target_.step(t.dots[0], t.dots[1]);
+    for (std::size_t d = 0; d < 2; ++d) {
+        if (!t.dots[d]) continue;
+        const color::Component& c = *t.dots[d];
+        const Point2 centre = cfg_.target.centre == DotCentre::kBoundingBox
+                                  ? Point2{c.box_x, c.box_y}
+                                  : Point2{c.centroid_x, c.centroid_y};
+        t.measured[d] = cfg_.target.undistort ? cfg_.target.undistort(centre) : centre;
+    }
+}
+
+void Firmware::decide_mode(FrameRecord& rec) {
+    const bool both = rec.track.dots[0] && rec.track.dots[1];
+    const bool any = rec.track.dots[0] || rec.track.dots[1];
+    seen_both_run_ = both ? seen_both_run_ + 1 : 0;
+    unseen_run_ = any ? 0 : unseen_run_ + 1;
+    if (cfg_.switching.enabled) {
+        if (mode_ == Mode::kHover && seen_both_run_ >= cfg_.switching.acquire_frames) {
+            mode_ = Mode::kTrack;
+            rec.switched = true;
+            // The target's reference is the first frame of this visit with both dots inliers.
+            target_.reset_reference();
+        } else if (mode_ == Mode::kTrack && unseen_run_ >= cfg_.switching.lose_frames) {
+            mode_ = Mode::kHover;
+            rec.switched = true;
+            // Hold over the scene as it is now, not where hover mode was last left.
+            hold_origin_ = rec.hover.sample.cumulative;
+            rec.hover.hold_pose = Similarity::identity();
+        }
+    }
+    rec.mode = mode_;
+}
+
+void Firmware::send_setpoint(FrameRecord& rec) {
+    const Point2 centre{rec.settings.width / 2.0, rec.settings.height / 2.0};
+    uint8_t flags = 0;
+    if (rec.mode == Mode::kHover) {
+        // Steer back to where hover began; a frame without an estimate sends a level attitude.
+        const std::optional<Similarity> pose =
+            rec.hover.estimate ? std::optional<Similarity>(rec.hover.hold_pose) : std::nullopt;
+        rec.setpoint = compute_setpoint(pose, centre, centre, cfg_.gains);
+    } else {
+        flags |= kFlagTargetMode;
+        const TargetEstimate& te = rec.track.target;
+        std::optional<Similarity> pose;
+        Point2 aim = centre;
+        const std::optional<std::array<Point2, 2>> ref = target_.reference();
+        if (te.valid && ref) {
+            pose = te.reference_to_current;
+            aim = {((*ref)[0].x + (*ref)[1].x) / 2.0, ((*ref)[0].y + (*ref)[1].y) / 2.0};
+        }
+        rec.setpoint = compute_setpoint(pose, aim, centre, cfg_.gains);
+        for (const DotEstimate& d : te.dots)
+            if (d.status != DotStatus::kInlier) flags |= kFlagCoasting;
+    }
+    rec.packet = make_setpoint_packet(rec.setpoint, static_cast<uint16_t>(rec.frame & 0xFFFF),
+                                      flags);
+    const auto bytes = encode_setpoint(rec.packet);
+    rec.packet_bytes.assign(bytes.begin(), bytes.end());
+    device_.send_link(rec.packet_bytes);
+    rec.link_received = device_.received_link();
+}
+
+}  // namespace helios::sw::system
