@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: Apache-2.0
+// One frame through the golden models, as the system top would process it.
+#include "helios/golden/system_device.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "helios/formats/harris.hpp"
+#include "helios/golden/harris.hpp"
+#include "helios/golden/hsv.hpp"
+#include "helios/golden/hsv_threshold.hpp"
+#include "helios/golden/pq.hpp"
+#include "helios/golden/rgb565.hpp"
+#include "helios/golden/streak.hpp"
+#include "helios/golden/tm.hpp"
+
+namespace helios::golden {
+
+namespace {
+
+constexpr size_t kWords = 1u << 16;
+
+HsvBounds bounds_of(const sw::system::HsvBox& b) {
+    return HsvBounds{b.h_lo, b.h_hi, b.s_lo, b.s_hi, b.v_lo, b.v_hi, b.enable};
+}
+
+void check_settings(const sw::system::Settings& s) {
+    using namespace sw::system;
+    const auto fail = [](const std::string& what) {
+        throw std::invalid_argument("golden device: " + what);
+    };
+    if (s.width < kMinFrameWidth || s.width > kMaxFrameWidth || s.height < kMinFrameHeight ||
+        s.height > kMaxFrameHeight)
+        fail("frame size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+             " is outside " + std::to_string(kMinFrameWidth) + "x" +
+             std::to_string(kMinFrameHeight) + " .. " + std::to_string(kMaxFrameWidth) + "x" +
+             std::to_string(kMaxFrameHeight));
+    if (s.harris_threshold > kHarrisMaxThreshold)
+        fail("Harris threshold " + std::to_string(s.harris_threshold) + " does not fit 13 bits");
+    const PqConfig pq;
+    if (s.pq_min_dist > pq.max_dist())
+        fail("priority-queue minimum distance " + std::to_string(s.pq_min_dist) +
+             " does not fit " + std::to_string(pq.dist_bits()) + " bits");
+    // tm_core's search_dx_i / search_dy_i are 11 and 10 bits signed (docs/tm.md, Ports).
+    if (s.search_dx < -1024 || s.search_dx > 1023 || s.search_dy < -512 || s.search_dy > 511)
+        fail("search offset (" + std::to_string(s.search_dx) + ", " +
+             std::to_string(s.search_dy) + ") does not fit 11 / 10 bits");
+    for (const HsvBox& b : s.colors)
+        if (b.h_lo > 179 || b.h_hi > 179) fail("a colour box's hue is outside 0..179");
+}
+
+}  // namespace
+
+GoldenDevice::GoldenDevice() : gray_lut_(kWords), label_lut_(kWords, 0) {
+    for (size_t w = 0; w < kWords; ++w) gray_lut_[w] = rgb565_to_gray(static_cast<uint16_t>(w));
+}
+
+void GoldenDevice::configure(const sw::system::Settings& settings) {
+    check_settings(settings);
+    settings_ = settings;
+    configured_ = true;
+    if (settings_.colors != label_boxes_ || frame_ == 0) rebuild_labels();
+}
+
+void GoldenDevice::rebuild_labels() {
+    label_boxes_ = settings_.colors;
+    const std::array<HsvBounds, 2> b{bounds_of(label_boxes_[0]), bounds_of(label_boxes_[1])};
+    for (size_t w = 0; w < kWords; ++w)
+        label_lut_[w] = hsv_label(rgb565_to_hsv(static_cast<uint16_t>(w)), b);
+}
+
+sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565) {
+    using namespace sw::system;
+    if (!configured_) throw std::logic_error("golden device: process() before configure()");
+    const int W = settings_.width, H = settings_.height;
+    const size_t n = static_cast<size_t>(W) * static_cast<size_t>(H);
+    if (rgb565.size() != n)
+        throw std::invalid_argument("golden device: " + std::to_string(rgb565.size()) +
+                                    " pixels for a " + std::to_string(W) + "x" +
+                                    std::to_string(H) + " frame");
+    HardwareFrame out;
+    out.index = frame_++;
+
+    cv::Mat gray(H, W, CV_8UC1);
+    uint8_t* g = gray.ptr<uint8_t>(0);
+    for (size_t i = 0; i < n; ++i) g[i] = gray_lut_[rgb565[i]];
+
+    const HarrisFrame h = harris(gray, {W, H, settings_.harris_threshold, settings_.harris_nms});
+    std::vector<formats::Feature> features;
+    features.reserve(h.features.size());
+    for (uint32_t w : h.features) features.push_back(formats::harris::unpack(w));
+    out.features = static_cast<uint32_t>(features.size());
+
+    if (settings_.features == FeatureSource::kTemplateMatch) {
+        // The matcher pairs the previous frame's features with this frame; frame 0 has none.
+        if (!prev_gray_.empty()) {
+            std::vector<TmFeature> f;
+            f.reserve(prev_features_.size());
+            for (const formats::Feature& p : prev_features_)
+                f.push_back({static_cast<int>(p.x), static_cast<int>(p.y)});
+            TmFrame m = tm_match(prev_gray_, gray, f, {settings_.search_dx, settings_.search_dy});
+            out.pairs = PairList{std::move(m.pairs), m.dropped};
+        }
+    } else {
+        out.list = pq_hardware(features, settings_.pq_min_dist, PqConfig{});
+    }
+
+    if (settings_.color_enable) {
+        std::vector<uint8_t> labels(n);
+        for (size_t i = 0; i < n; ++i) labels[i] = label_lut_[rgb565[i]];
+        sw::color::StreakFrame s;
+        s.streaks = find_streaks(labels, W, H, 2);
+        s.count = static_cast<uint32_t>(s.streaks.size());
+        out.streaks = std::move(s);
+    }
+
+    prev_gray_ = gray;
+    prev_features_ = std::move(features);
+    return out;
+}
+
+void GoldenDevice::send_link(std::span<const uint8_t> bytes) {
+    link_.insert(link_.end(), bytes.begin(), bytes.end());
+}
+
+std::vector<uint8_t> GoldenDevice::received_link() {
+    std::vector<uint8_t> out;
+    out.swap(link_);
+    return out;
+}
+
+}  // namespace helios::golden
