@@ -4,10 +4,17 @@ add_executable(helios
     main.cpp
     output_dir.cpp
     harris_command.cpp
-    profile_command.cpp)
+    profile_command.cpp
+    run_backends.cpp
+    run_command.cpp
+    run_config.cpp
+    run_input.cpp
+    run_output.cpp
+    run_scenario.cpp)
 target_link_libraries(helios PRIVATE helios_tb_harris helios_tb_color helios_model_Vharris_core
-    helios_model_Vrgb565_to_gray CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgproc
-    opencv_imgcodecs)
+    helios_model_Vrgb565_to_gray helios_golden_system helios_sw_system helios_experiments
+    helios_data CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs
+    opencv_videoio)
 set_target_properties(helios PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The command's own contract: good input works, bad input is one line and a non-zero exit.
