@@ -21,3 +21,11 @@ set_target_properties(helios PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 add_test(NAME helios_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:helios>
     ${HELIOS_VECTORS_DIR})
 set_tests_properties(helios_cli PROPERTIES LABELS "harris;cli")
+
+# `helios run` end to end (docs/run.md): inputs, modes, back ends, bad input, atomic output.
+add_executable(test_helios_run tests/test_run.cpp)
+target_compile_definitions(test_helios_run PRIVATE HELIOS_BINARY="$<TARGET_FILE:helios>")
+target_link_libraries(test_helios_run PRIVATE helios_data nlohmann_json::nlohmann_json
+    opencv_imgproc opencv_imgcodecs opencv_videoio GTest::gtest_main)
+add_dependencies(test_helios_run helios)
+gtest_discover_tests(test_helios_run PROPERTIES LABELS cli)
