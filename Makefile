@@ -34,10 +34,14 @@ lint: deps configure format-check
 synth: deps configure
 	cmake --build $(BUILD) -j$(JOBS) --target synth_$(FAMILY)
 
-# The main job. Until the system top exists this runs the Harris stage on the shipped
-# aerial photograph and writes the feature list, strength image and overlay to out/.
-run: build
-	$(BUILD)/helios harris vectors/aero1_640x480.png --nms --out out/harris
+# The main job: both built-in scenarios (docs/run.md) through the on-board main loop on
+# RUN_BACKEND, into out/run/hover and out/run/track, each with an index.html of its pictures.
+RUN_BACKEND ?= golden
+run: deps configure
+	cmake --build $(BUILD) -j$(JOBS) --target helios
+	$(BUILD)/helios run --scenario hover --backend $(RUN_BACKEND) --out out/run/hover
+	$(BUILD)/helios run --scenario track --backend $(RUN_BACKEND) --out out/run/track
+	@echo "pictures: out/run/hover/index.html out/run/track/index.html"
 
 profile: build
 	$(BUILD)/helios profile --out out/profile

@@ -47,7 +47,8 @@ void OutputDir::write_text(const std::string& name, const std::string& text) con
 void OutputDir::write_image(const std::string& name, const cv::Mat& image) const {
     commit(name, [&](const fs::path& p) {
         try {
-            return cv::imwrite(p.string(), image);
+            // The strongest PNG compression: pictures are written once and kept.
+            return cv::imwrite(p.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 9});
         } catch (const cv::Exception&) {
             return false;
         }

@@ -66,6 +66,7 @@ struct Row {
 
 std::string num(double v, int digits = 6) {
     if (!std::isfinite(v)) return "";
+    if (v == 0.0) v = 0.0;  // no "-0" in the files
     char b[40];
     std::snprintf(b, sizeof b, "%.*g", digits, v);
     return b;
