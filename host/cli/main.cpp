@@ -46,16 +46,16 @@ int main(int argc, char** argv) {
 
     helios::app::RunOptions r;
     CLI::App* run = app.add_subcommand(
-        "run", "the whole system: frames through the on-board main loop to estimates, setpoints, "
-               "pictures and plots (docs/run.md)");
+        "run",
+        "the whole system: frames through the on-board main loop to estimates, setpoints, "
+        "pictures and plots (docs/run.md)");
     run->add_option("input", r.input,
                     "directory of images (by name) or a video; none: a built-in scenario");
     run->add_option("--scenario", r.scenario, "built-in scenario without INPUT: hover or track");
     run->add_option("--mode", r.mode,
                     "start mode: hover or track (default: track for the track scenario, else "
                     "hover; without INPUT it also picks the scenario)");
-    run->add_option("--backend", r.backend,
-                    "golden, rtl, both (golden and rtl in lockstep) or A,B")
+    run->add_option("--backend", r.backend, "golden, rtl, both (golden and rtl in lockstep) or A,B")
         ->capture_default_str();
     run->add_option("--frames", r.frames, "at most this many frames (0: all)")
         ->capture_default_str();

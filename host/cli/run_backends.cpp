@@ -29,8 +29,8 @@ std::unique_ptr<sw::system::Device> BackendRegistry::make(const std::string& nam
     if (it == entries_.end()) {
         std::string known;
         for (const auto& [k, v] : entries_) known += (known.empty() ? "" : ", ") + k;
-        throw std::runtime_error("back end '" + name + "' is not in this build (it has: " +
-                                 known + ")");
+        throw std::runtime_error("back end '" + name + "' is not in this build (it has: " + known +
+                                 ")");
     }
     return it->second.make(options);
 }

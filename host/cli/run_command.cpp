@@ -143,8 +143,7 @@ std::string frames_csv(const std::vector<Row>& rows) {
             o << ",,,,";
         o << ',' << (r.setpoint.valid ? 1 : 0) << ',' << num(r.setpoint.pitch, 8) << ','
           << num(r.setpoint.roll, 8) << ',' << num(r.setpoint.yaw, 8) << ','
-          << num(r.setpoint.altitude_m, 8) << ',' << num(r.wall_ms, 5) << ',' << r.cycles
-          << '\n';
+          << num(r.setpoint.altitude_m, 8) << ',' << num(r.wall_ms, 5) << ',' << r.cycles << '\n';
     }
     return o.str();
 }
@@ -275,7 +274,8 @@ std::string index_html(const json& summary, const std::vector<std::string>& plot
           << "</td></tr>\n";
     }
     o << "</table>\n<h2>Plots</h2>\n";
-    for (const std::string& p : plots) o << "<p><img src=\"" << p << "\" alt=\"" << p << "\"></p>\n";
+    for (const std::string& p : plots)
+        o << "<p><img src=\"" << p << "\" alt=\"" << p << "\"></p>\n";
     o << "<h2>Overlays</h2>\n";
     for (const std::string& p : overlays)
         o << "<p>" << p << "<br><img src=\"" << p << "\" alt=\"" << p << "\"></p>\n";
@@ -368,8 +368,10 @@ int run_run(const RunOptions& opt) {
         throw std::runtime_error("--mode must be hover or track, not '" + opt.mode + "'");
     if (!opt.input.empty() && !opt.scenario.empty())
         throw std::runtime_error("give INPUT or --scenario, not both");
-    const std::string scenario =
-        !opt.input.empty() ? "" : !opt.scenario.empty() ? opt.scenario : opt.mode.empty() ? "hover" : opt.mode;
+    const std::string scenario = !opt.input.empty()      ? ""
+                                 : !opt.scenario.empty() ? opt.scenario
+                                 : opt.mode.empty()      ? "hover"
+                                                         : opt.mode;
     if (!scenario.empty() && !is_scenario(scenario))
         throw std::runtime_error("--scenario must be hover or track, not '" + scenario + "'");
     BackendOptions bopt;
@@ -379,16 +381,15 @@ int run_run(const RunOptions& opt) {
             throw std::runtime_error("--trace '" + opt.trace + "' must name an .fst file");
         const fs::path parent = t.has_parent_path() ? t.parent_path() : fs::path(".");
         if (!fs::is_directory(parent))
-            throw std::runtime_error("--trace '" + opt.trace + "': directory '" +
-                                     parent.string() + "' does not exist");
+            throw std::runtime_error("--trace '" + opt.trace + "': directory '" + parent.string() +
+                                     "' does not exist");
         bopt.trace = opt.trace;
     }
     if (!opt.trace_frames.empty()) {
         if (opt.trace.empty()) throw std::runtime_error("--trace-frames needs --trace FILE.fst");
         bopt.trace_frames = parse_trace_frames(opt.trace_frames);
     }
-    if (opt.overlays < 0 || opt.overlays > 50)
-        throw std::runtime_error("--overlays must be 0..50");
+    if (opt.overlays < 0 || opt.overlays > 50) throw std::runtime_error("--overlays must be 0..50");
     const BackendRegistry registry = default_backends();
     const std::vector<std::string> names = backend_names(opt.backend);
     for (const std::string& n : names)
@@ -406,7 +407,9 @@ int run_run(const RunOptions& opt) {
         lens = scenario_lens();
     if (lens) {
         const sw::BrownConrady bc = *lens;
-        cfg.target.undistort = [bc](Point2 p) { return bc.undistort(p); };
+        cfg.target.undistort = [bc](Point2 p) {
+            return bc.undistort(p);
+        };
     }
     check_gnuplot();
 
@@ -490,8 +493,9 @@ int run_run(const RunOptions& opt) {
         received.insert(received.end(), r.link_received.begin(), r.link_received.end());
         if (overlay_at.count(r.frame)) kept.emplace_back(r, in->bgr);
         rows.push_back(std::move(row));
-        progress.update(rows.size(), std::chrono::duration<double>(
-                                         std::chrono::steady_clock::now() - t0).count());
+        progress.update(
+            rows.size(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -666,16 +670,16 @@ int run_run(const RunOptions& opt) {
                         {"s", {b.s_lo, b.s_hi}},
                         {"v", {b.v_lo, b.v_hi}}};
         };
-        j["color"] = {{"enable", st.color_enable}, {"red", box(st.colors[0])},
-                      {"cyan", box(st.colors[1])}};
+        j["color"] = {
+            {"enable", st.color_enable}, {"red", box(st.colors[0])}, {"cyan", box(st.colors[1])}};
         j["mode_switching"] = {{"enabled", cfg.switching.enabled},
                                {"acquire_frames", cfg.switching.acquire_frames},
                                {"lose_frames", cfg.switching.lose_frames}};
         j["target"] = {{"min_mass", cfg.target.min_mass}};
     }
-    s["calibration"] = opt.calibration.empty() ? (scenario == "track" ? json("built-in lens")
-                                                                      : json(nullptr))
-                                               : json(opt.calibration);
+    s["calibration"] = opt.calibration.empty()
+                           ? (scenario == "track" ? json("built-in lens") : json(nullptr))
+                           : json(opt.calibration);
     s["trace"] = opt.trace.empty() ? json(nullptr) : json(opt.trace);
     for (const std::string& p : plots) files.push_back(p);
     for (const std::string& p : overlays) files.push_back(p);
@@ -689,17 +693,18 @@ int run_run(const RunOptions& opt) {
     std::printf("helios run: %s, back end %s: %zu frames in %.2f s (%.1f ms per frame)\n",
                 source->describe().c_str(), opt.backend.c_str(), rows.size(), elapsed,
                 wall.sum / static_cast<double>(wall.n));
-    std::printf("  hover: %.0f features, %.0f pairs, %.0f inliers per frame; accumulated "
-                "rotation %.3f deg, scale %.4f, translation (%.2f, %.2f) px\n",
-                features.sum / std::max<double>(1, features.n),
-                pairs.n ? pairs.sum / pairs.n : 0.0, inliers.n ? inliers.sum / inliers.n : 0.0,
-                acc.theta * kRadToDeg, acc.scale, acc.tx, acc.ty);
+    std::printf(
+        "  hover: %.0f features, %.0f pairs, %.0f inliers per frame; accumulated "
+        "rotation %.3f deg, scale %.4f, translation (%.2f, %.2f) px\n",
+        features.sum / std::max<double>(1, features.n), pairs.n ? pairs.sum / pairs.n : 0.0,
+        inliers.n ? inliers.sum / inliers.n : 0.0, acc.theta * kRadToDeg, acc.scale, acc.tx,
+        acc.ty);
     if (has_truth) {
         const Similarity t = rows.back().truth->cumulative.inverse();
-        std::printf("  ground truth: rotation %.3f deg, scale %.4f, translation (%.2f, %.2f) px; "
-                    "frame-centre error %.2f px\n",
-                    t.theta * kRadToDeg, t.scale, t.tx, t.ty,
-                    err["centre_px"].get<double>());
+        std::printf(
+            "  ground truth: rotation %.3f deg, scale %.4f, translation (%.2f, %.2f) px; "
+            "frame-centre error %.2f px\n",
+            t.theta * kRadToDeg, t.scale, t.tx, t.ty, err["centre_px"].get<double>());
         if (err.contains("dots"))
             std::printf("  dots: Kalman error (mean) red %.2f px, cyan %.2f px\n",
                         err["dots"]["red"]["kalman_px"]["mean"].is_null()

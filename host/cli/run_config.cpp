@@ -24,16 +24,16 @@ public:
     explicit Reader(std::filesystem::path file) : file_(std::move(file)) {}
 
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw InputError("config file '" + file_.string() + "': " +
-                         (key.empty() ? what : "key '" + key + "' " + what));
+        throw InputError("config file '" + file_.string() +
+                         "': " + (key.empty() ? what : "key '" + key + "' " + what));
     }
     void only(const json& obj, const std::string& where, std::set<std::string> keys) const {
         if (!obj.is_object()) fail(where, "must be an object");
         for (const auto& [k, v] : obj.items())
             if (!keys.count(k)) fail(where.empty() ? k : where + "." + k, "is not a known key");
     }
-    int64_t integer(const json& obj, const std::string& where, const std::string& key,
-                    int64_t lo, int64_t hi, int64_t current) const {
+    int64_t integer(const json& obj, const std::string& where, const std::string& key, int64_t lo,
+                    int64_t hi, int64_t current) const {
         if (!obj.contains(key)) return current;
         const json& v = obj.at(key);
         const std::string name = where.empty() ? key : where + "." + key;
@@ -41,8 +41,8 @@ public:
             fail(name, "must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
         const int64_t x = v.get<int64_t>();
         if (x < lo || x > hi)
-            fail(name, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) +
-                           " (got " + std::to_string(x) + ")");
+            fail(name, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + " (got " +
+                           std::to_string(x) + ")");
         return x;
     }
     bool boolean(const json& obj, const std::string& where, const std::string& key,
@@ -101,8 +101,8 @@ void apply_config_file(const std::filesystem::path& file, FirmwareConfig& cfg) {
     if (j.contains("harris")) {
         const json& h = j["harris"];
         r.only(h, "harris", {"threshold", "nms"});
-        s.harris_threshold = static_cast<uint16_t>(
-            r.integer(h, "harris", "threshold", 0, golden::kHarrisMaxThreshold, s.harris_threshold));
+        s.harris_threshold = static_cast<uint16_t>(r.integer(
+            h, "harris", "threshold", 0, golden::kHarrisMaxThreshold, s.harris_threshold));
         s.harris_nms = r.boolean(h, "harris", "nms", s.harris_nms);
     }
     if (j.contains("features")) {
@@ -118,7 +118,8 @@ void apply_config_file(const std::filesystem::path& file, FirmwareConfig& cfg) {
         const json& p = j["pq"];
         r.only(p, "pq", {"min_dist"});
         // min_dist_i: max(X_W, Y_W) + 1 = 11 bits for the Harris word (docs/pq.md).
-        s.pq_min_dist = static_cast<uint32_t>(r.integer(p, "pq", "min_dist", 0, 2047, s.pq_min_dist));
+        s.pq_min_dist =
+            static_cast<uint32_t>(r.integer(p, "pq", "min_dist", 0, 2047, s.pq_min_dist));
     }
     if (j.contains("tm")) {
         const json& t = j["tm"];
@@ -165,7 +166,8 @@ std::string default_config_json() {
         {"features", s.features == sw::system::FeatureSource::kTemplateMatch ? "tm" : "pq"},
         {"pq", {{"min_dist", s.pq_min_dist}}},
         {"tm", {{"search_dx", s.search_dx}, {"search_dy", s.search_dy}}},
-        {"color", {{"enable", s.color_enable}, {"red", box(s.colors[0])}, {"cyan", box(s.colors[1])}}},
+        {"color",
+         {{"enable", s.color_enable}, {"red", box(s.colors[0])}, {"cyan", box(s.colors[1])}}},
         {"mode_switching",
          {{"enabled", c.switching.enabled},
           {"acquire_frames", c.switching.acquire_frames},

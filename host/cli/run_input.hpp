@@ -24,8 +24,8 @@ public:
 };
 
 struct InputFrame {
-    std::string name;  // the file, or "<video> frame N", or "<scenario> frame N"
-    cv::Mat bgr;       // 8-bit BGR, what the overlays are drawn on
+    std::string name;              // the file, or "<video> frame N", or "<scenario> frame N"
+    cv::Mat bgr;                   // 8-bit BGR, what the overlays are drawn on
     std::vector<uint16_t> rgb565;  // the camera's words, raster order
     int width = 0;
     int height = 0;

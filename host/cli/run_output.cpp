@@ -22,7 +22,8 @@ StagedOutput::StagedOutput(fs::path final_dir) : final_(std::move(final_dir)) {
     std::error_code ec;
     if (fs::exists(final_, ec)) {
         if (!fs::is_directory(final_))
-            throw std::runtime_error("--out '" + final_.string() + "' exists and is not a directory");
+            throw std::runtime_error("--out '" + final_.string() +
+                                     "' exists and is not a directory");
         const bool empty = fs::is_empty(final_, ec);
         if (!empty && !fs::exists(final_ / "summary.json"))
             throw std::runtime_error("--out '" + final_.string() +
@@ -178,7 +179,8 @@ std::string first_line(const fs::path& p) {
 }  // namespace
 
 void check_gnuplot() {
-    const fs::path tmp = fs::temp_directory_path() / ("helios-gnuplot-" + std::to_string(::getpid()));
+    const fs::path tmp =
+        fs::temp_directory_path() / ("helios-gnuplot-" + std::to_string(::getpid()));
     std::error_code ec;
     fs::create_directories(tmp, ec);
     {
@@ -206,8 +208,8 @@ void run_gnuplot(const fs::path& dir, const std::string& script) {
         const std::string why = first_line(log);
         fs::remove(gp, ec);
         fs::remove(log, ec);
-        throw std::runtime_error("gnuplot failed (" + (rc < 0 ? std::string("not run")
-                                                               : "exit " + std::to_string(rc)) +
+        throw std::runtime_error("gnuplot failed (" +
+                                 (rc < 0 ? std::string("not run") : "exit " + std::to_string(rc)) +
                                  "): " + why);
     }
     fs::remove(gp, ec);

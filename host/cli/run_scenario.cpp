@@ -47,8 +47,8 @@ public:
     }
     std::string describe() const override {
         return "built-in scenario '" + name_ + "' (" + std::to_string(poses_.size()) +
-               " frames of " + std::to_string(kFrame.width) + "x" +
-               std::to_string(kFrame.height) + ")";
+               " frames of " + std::to_string(kFrame.width) + "x" + std::to_string(kFrame.height) +
+               ")";
     }
     std::string kind() const override { return "scenario"; }
     std::size_t size_hint() const override { return poses_.size(); }
@@ -155,10 +155,10 @@ protected:
         }
         if (occluded(k)) {
             const Point2 c = dot(k, 1);
-            cv::rectangle(big,
-                          cv::Rect(static_cast<int>(c.x + mx) - 16, static_cast<int>(c.y + my) - 40,
-                                   32, 80),
-                          cv::Scalar(35, 35, 35), cv::FILLED);
+            cv::rectangle(
+                big,
+                cv::Rect(static_cast<int>(c.x + mx) - 16, static_cast<int>(c.y + my) - 40, 32, 80),
+                cv::Scalar(35, 35, 35), cv::FILLED);
         }
     }
     cv::Mat finish(const cv::Mat& big) const override {

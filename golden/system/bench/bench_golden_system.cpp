@@ -67,8 +67,7 @@ void BM_HoverChain640x480(benchmark::State& state) {
         ++frames;
         benchmark::DoNotOptimize(r.packet_bytes.data());
     }
-    state.counters["features/frame"] =
-        static_cast<double>(features) / static_cast<double>(frames);
+    state.counters["features/frame"] = static_cast<double>(features) / static_cast<double>(frames);
     state.counters["pairs/frame"] = static_cast<double>(pairs) / static_cast<double>(frames);
     state.counters["frames/s"] =
         benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);

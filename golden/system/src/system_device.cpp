@@ -39,12 +39,12 @@ void check_settings(const sw::system::Settings& s) {
         fail("Harris threshold " + std::to_string(s.harris_threshold) + " does not fit 13 bits");
     const PqConfig pq;
     if (s.pq_min_dist > pq.max_dist())
-        fail("priority-queue minimum distance " + std::to_string(s.pq_min_dist) +
-             " does not fit " + std::to_string(pq.dist_bits()) + " bits");
+        fail("priority-queue minimum distance " + std::to_string(s.pq_min_dist) + " does not fit " +
+             std::to_string(pq.dist_bits()) + " bits");
     // tm_core's search_dx_i / search_dy_i are 11 and 10 bits signed (docs/tm.md, Ports).
     if (s.search_dx < -1024 || s.search_dx > 1023 || s.search_dy < -512 || s.search_dy > 511)
-        fail("search offset (" + std::to_string(s.search_dx) + ", " +
-             std::to_string(s.search_dy) + ") does not fit 11 / 10 bits");
+        fail("search offset (" + std::to_string(s.search_dx) + ", " + std::to_string(s.search_dy) +
+             ") does not fit 11 / 10 bits");
     for (const HsvBox& b : s.colors)
         if (b.h_lo > 179 || b.h_hi > 179) fail("a colour box's hue is outside 0..179");
 }
@@ -76,8 +76,8 @@ sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565
     const size_t n = static_cast<size_t>(W) * static_cast<size_t>(H);
     if (rgb565.size() != n)
         throw std::invalid_argument("golden device: " + std::to_string(rgb565.size()) +
-                                    " pixels for a " + std::to_string(W) + "x" +
-                                    std::to_string(H) + " frame");
+                                    " pixels for a " + std::to_string(W) + "x" + std::to_string(H) +
+                                    " frame");
     HardwareFrame out;
     out.index = frame_++;
 

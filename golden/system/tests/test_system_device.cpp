@@ -30,8 +30,8 @@ using sw::system::Settings;
 // A 320x240 window of aero3 (gray) with a red and a cyan disc drawn on it; the window moves so
 // that the picture shifts by (shift, shift / 2) px, the discs by (shift, 0).
 std::vector<uint16_t> frame(int shift) {
-    const cv::Mat g = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/aero3_640x480.png",
-                                 cv::IMREAD_GRAYSCALE);
+    const cv::Mat g =
+        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/aero3_640x480.png", cv::IMREAD_GRAYSCALE);
     if (g.empty()) throw std::runtime_error("cannot read aero3_640x480.png");
     cv::Mat bgr;
     cv::cvtColor(g(cv::Rect(160 - shift, 120 - shift / 2, 320, 240)), bgr, cv::COLOR_GRAY2BGR);

@@ -52,8 +52,8 @@ uint32_t tm_ssd(const cv::Mat& tmpl, const cv::Mat& search, TmFeature f, const T
     return s;
 }
 
-TmFrame tm_match_literal(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
-                 const TmConfig& cfg) {
+TmFrame tm_match_literal(const cv::Mat& tmpl, const cv::Mat& search,
+                         const std::vector<TmFeature>& feats, const TmConfig& cfg) {
     check_image(tmpl, "template");
     check_image(search, "search");
     TmFrame out;

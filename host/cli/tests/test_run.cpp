@@ -215,8 +215,8 @@ TEST_F(HeliosRun, BuiltInTrackScenarioFollowsTheDotsThroughLossAndOcclusion) {
 
 TEST_F(HeliosRun, HoverModeSwitchesToTheTargetWhenItIsSeen) {
     const fs::path out = tmp() / "switch";
-    const Result r = helios({"--scenario", "track", "--mode", "hover", "--frames", "12", "--out",
-                             out.string()});
+    const Result r =
+        helios({"--scenario", "track", "--mode", "hover", "--frames", "12", "--out", out.string()});
     ASSERT_EQ(r.rc, 0) << r.err;
     const json s = summary(out);
     EXPECT_EQ(s["mode"], "hover");
@@ -248,8 +248,8 @@ TEST_F(HeliosRun, DirectoryOfImagesInBothModes) {
         }
     }
     // --frames limits the run.
-    const Result r = helios({(tmp() / "in").string(), "--frames", "3", "--out",
-                             (tmp() / "three").string()});
+    const Result r =
+        helios({(tmp() / "in").string(), "--frames", "3", "--out", (tmp() / "three").string()});
     ASSERT_EQ(r.rc, 0) << r.err;
     EXPECT_EQ(summary(tmp() / "three")["frames"], 3);
 }
@@ -276,9 +276,8 @@ TEST_F(HeliosRun, VideoFileWrittenByVideoWriter) {
 
 TEST_F(HeliosRun, TwoGoldenBackEndsInLockstepAreBitExact) {
     const fs::path out = tmp() / "both";
-    const Result r =
-        helios({"--scenario", "track", "--frames", "30", "--backend", "golden,golden", "--out",
-                out.string()});
+    const Result r = helios({"--scenario", "track", "--frames", "30", "--backend", "golden,golden",
+                             "--out", out.string()});
     ASSERT_EQ(r.rc, 0) << r.err;
     const json s = summary(out);
     EXPECT_EQ(s["bit_exact"], true);
@@ -294,8 +293,8 @@ TEST_F(HeliosRun, CsvConventionOnAPhotographWarpedByAKnownSimilarity) {
     const cv::Mat src = aero();
     const cv::Point2d o(120, 90);  // frame 0 = the 400x300 window of the photograph at o
     const double t = 1.5 * std::numbers::pi / 180.0, sc = 1.02, tx = 4.0, ty = -3.0;
-    const cv::Matx23d A(sc * std::cos(t), -sc * std::sin(t), tx, sc * std::sin(t),
-                        sc * std::cos(t), ty);
+    const cv::Matx23d A(sc * std::cos(t), -sc * std::sin(t), tx, sc * std::sin(t), sc * std::cos(t),
+                        ty);
     // frame1(p) = frame0(A p) = src(A p + o); warpAffine with WARP_INVERSE_MAP samples src at
     // M p for every output pixel p.
     const cv::Matx23d M(A(0, 0), A(0, 1), A(0, 2) + o.x, A(1, 0), A(1, 1), A(1, 2) + o.y);
@@ -318,21 +317,21 @@ TEST_F(HeliosRun, CsvConventionOnAPhotographWarpedByAKnownSimilarity) {
                       es * std::sin(et * std::numbers::pi / 180) * cy + etx;
     const double ey = es * std::sin(et * std::numbers::pi / 180) * cx +
                       es * std::cos(et * std::numbers::pi / 180) * cy + ety;
-    const double gx = A(0, 0) * cx + A(0, 1) * cy + A(0, 2), gy = A(1, 0) * cx + A(1, 1) * cy + A(1, 2);
+    const double gx = A(0, 0) * cx + A(0, 1) * cy + A(0, 2),
+                 gy = A(1, 0) * cx + A(1, 1) * cy + A(1, 2);
     EXPECT_LT(std::hypot(ex - gx, ey - gy), 0.25);
     EXPECT_NEAR(etx, tx, 0.5);
     EXPECT_NEAR(ety, ty, 0.5);
-    std::printf("[ MEASURED ] warp: theta %.5f deg (1.5), scale %.6f (1.02), t (%.4f, %.4f) (4, -3),"
-                " centre error %.4f px\n",
-                et, es, etx, ety, std::hypot(ex - gx, ey - gy));
+    std::printf(
+        "[ MEASURED ] warp: theta %.5f deg (1.5), scale %.6f (1.02), t (%.4f, %.4f) (4, -3),"
+        " centre error %.4f px\n",
+        et, es, etx, ety, std::hypot(ex - gx, ey - gy));
 }
 
 TEST_F(HeliosRun, BadInputIsOneLineAndLeavesNothing) {
     // A missing path; a file that is neither an image directory nor a video.
     expect_bad({(tmp() / "nothing_here").string()}, "nothing_here' does not exist");
-    {
-        std::ofstream(tmp() / "notes.txt") << "not a video\n";
-    }
+    { std::ofstream(tmp() / "notes.txt") << "not a video\n"; }
     expect_bad({(tmp() / "notes.txt").string()}, "notes.txt' is neither");
     // An empty directory.
     fs::create_directories(tmp() / "empty");
@@ -347,9 +346,7 @@ TEST_F(HeliosRun, BadInputIsOneLineAndLeavesNothing) {
     }
     expect_bad({(tmp() / "cut").string()}, "frame_001.png' is a truncated PNG");
     write_dir(tmp() / "junk", frames);
-    {
-        std::ofstream(tmp() / "junk" / "frame_001.png", std::ios::binary) << "garbage";
-    }
+    { std::ofstream(tmp() / "junk" / "frame_001.png", std::ios::binary) << "garbage"; }
     expect_bad({(tmp() / "junk").string()}, "frame_001.png' is not an image");
     // Frames of differing sizes, and frames larger than the system top's 640x480.
     frames[2] = frames[2](cv::Rect(0, 0, 300, 240)).clone();
@@ -364,7 +361,8 @@ TEST_F(HeliosRun, BadInputIsOneLineAndLeavesNothing) {
                "   data: [ 1., 0., 0., 1. ]\ndistortion_coefficients: !!opencv-matrix\n"
                "   rows: 5\n   cols: 1\n   dt: d\n   data: [ 0., 0., 0., 0., 0. ]\n";
     }
-    expect_bad({"--calibration", (tmp() / "cal.yml").string()}, "cal.yml': 'camera_matrix' is not 3x3");
+    expect_bad({"--calibration", (tmp() / "cal.yml").string()},
+               "cal.yml': 'camera_matrix' is not 3x3");
     expect_bad({"--calibration", (tmp() / "none.yml").string()}, "none.yml': no such file");
     // Config files: a value out of range, an unknown key, not JSON.
     {
@@ -407,17 +405,13 @@ TEST_F(HeliosRun, OutputIsReplacedWholeOrNotAtAll) {
     for (const auto& e : fs::directory_iterator(tmp()))
         EXPECT_EQ(e.path().filename().string().find("out."), std::string::npos) << e.path();
     // A good run replaces it whole: no file of the earlier run survives.
-    {
-        std::ofstream(out / "stale.txt") << "from before";
-    }
+    { std::ofstream(out / "stale.txt") << "from before"; }
     ASSERT_EQ(helios({(tmp() / "in").string(), "--frames", "2", "--out", out.string()}).rc, 0);
     EXPECT_EQ(summary(out)["frames"], 2);
     EXPECT_FALSE(fs::exists(out / "stale.txt"));
     // A directory that is not a run's output is never replaced.
     fs::create_directories(tmp() / "mine");
-    {
-        std::ofstream(tmp() / "mine" / "thesis.tex") << "precious";
-    }
+    { std::ofstream(tmp() / "mine" / "thesis.tex") << "precious"; }
     const Result refused = helios({(tmp() / "in").string(), "--out", (tmp() / "mine").string()});
     EXPECT_EQ(refused.rc, 2);
     EXPECT_NE(refused.err.find("refusing to replace it"), std::string::npos) << refused.err;

@@ -68,8 +68,7 @@ public:
     template <typename V, typename F>
     void list(std::string_view block, const std::string& item, const V& a, const V& b, F&& each) {
         field(block, item.empty() ? std::string("size") : item + ".size",
-              static_cast<uint64_t>(a.size()),
-              static_cast<uint64_t>(b.size()));
+              static_cast<uint64_t>(a.size()), static_cast<uint64_t>(b.size()));
         for (std::size_t i = 0; i < a.size() && !found_; ++i)
             each(item.empty() ? std::to_string(i) : item + "." + std::to_string(i), a[i], b[i]);
     }
@@ -80,8 +79,7 @@ public:
         field(block, item + ".tx", a.tx, b.tx);
         field(block, item + ".ty", a.ty, b.ty);
     }
-    void point(std::string_view block, const std::string& item, const Point2& a,
-               const Point2& b) {
+    void point(std::string_view block, const std::string& item, const Point2& a, const Point2& b) {
         field(block, item + ".x", a.x, b.x);
         field(block, item + ".y", a.y, b.y);
     }
@@ -106,8 +104,7 @@ void hardware(Diff& d, const HardwareFrame& a, const HardwareFrame& b) {
                    static constexpr const char* kNbr[4] = {"left", "right", "up", "down"};
                    for (int k = 0; k < 4; ++k)
                        d.field("pairs", i + ".ssd_" + kNbr[k], x.ssd_nbr[k], y.ssd_nbr[k]);
-                   d.field("pairs", i + ".nbr_valid", uint32_t{x.nbr_valid},
-                           uint32_t{y.nbr_valid});
+                   d.field("pairs", i + ".nbr_valid", uint32_t{x.nbr_valid}, uint32_t{y.nbr_valid});
                });
     });
     d.optional("list", "list", a.list, b.list, [&](const auto& la, const auto& lb) {
@@ -122,13 +119,14 @@ void hardware(Diff& d, const HardwareFrame& a, const HardwareFrame& b) {
                [&](const color::StreakFrame& sa, const color::StreakFrame& sb) {
                    d.field("streaks", "count", sa.count, sb.count);
                    d.field("streaks", "dropped", sa.dropped, sb.dropped);
-                   d.list("streaks", "", sa.streaks, sb.streaks,
-                          [&](const std::string& i, const color::Streak& x, const color::Streak& y) {
-                              d.field("streaks", i + ".color", x.color, y.color);
-                              d.field("streaks", i + ".y", x.y, y.y);
-                              d.field("streaks", i + ".x_start", x.x_start, y.x_start);
-                              d.field("streaks", i + ".x_end", x.x_end, y.x_end);
-                          });
+                   d.list(
+                       "streaks", "", sa.streaks, sb.streaks,
+                       [&](const std::string& i, const color::Streak& x, const color::Streak& y) {
+                           d.field("streaks", i + ".color", x.color, y.color);
+                           d.field("streaks", i + ".y", x.y, y.y);
+                           d.field("streaks", i + ".x_start", x.x_start, y.x_start);
+                           d.field("streaks", i + ".x_end", x.x_end, y.x_end);
+                       });
                });
     d.field("status", "harris_frame_err", uint32_t{a.status.harris_frame_err},
             uint32_t{b.status.harris_frame_err});
@@ -147,12 +145,10 @@ void hover(Diff& d, const HoverRecord& a, const HoverRecord& b) {
                d.point("hover", i + ".from", x.from(), y.from());
                d.point("hover", i + ".to", x.to(), y.to());
            });
-    d.field("hover", "status", std::string(to_string(a.status)),
-            std::string(to_string(b.status)));
-    d.optional("hover", "estimate", a.estimate, b.estimate,
-               [&](const Similarity& x, const Similarity& y) {
-                   d.similarity("hover", "estimate", x, y);
-               });
+    d.field("hover", "status", std::string(to_string(a.status)), std::string(to_string(b.status)));
+    d.optional(
+        "hover", "estimate", a.estimate, b.estimate,
+        [&](const Similarity& x, const Similarity& y) { d.similarity("hover", "estimate", x, y); });
     d.list("hover", "inliers", a.inliers, b.inliers,
            [&](const std::string& i, std::size_t x, std::size_t y) {
                d.field("hover", i, static_cast<uint64_t>(x), static_cast<uint64_t>(y));
@@ -174,10 +170,9 @@ void track(Diff& d, const TrackRecord& a, const TrackRecord& b) {
            });
     for (std::size_t k = 0; k < 2; ++k) {
         const std::string dot = "dot" + std::to_string(k);
-        d.optional("track", dot + ".measured", a.measured[k], b.measured[k],
-                   [&](const Point2& x, const Point2& y) {
-                       d.point("track", dot + ".measured", x, y);
-                   });
+        d.optional(
+            "track", dot + ".measured", a.measured[k], b.measured[k],
+            [&](const Point2& x, const Point2& y) { d.point("track", dot + ".measured", x, y); });
         const DotEstimate& x = a.target.dots[k];
         const DotEstimate& y = b.target.dots[k];
         d.field("track", dot + ".valid", x.valid, y.valid);

@@ -148,8 +148,8 @@ void Firmware::send_setpoint(FrameRecord& rec) {
         for (const DotEstimate& d : te.dots)
             if (d.status != DotStatus::kInlier) flags |= kFlagCoasting;
     }
-    rec.packet = make_setpoint_packet(rec.setpoint, static_cast<uint16_t>(rec.frame & 0xFFFF),
-                                      flags);
+    rec.packet =
+        make_setpoint_packet(rec.setpoint, static_cast<uint16_t>(rec.frame & 0xFFFF), flags);
     const auto bytes = encode_setpoint(rec.packet);
     rec.packet_bytes.assign(bytes.begin(), bytes.end());
     device_.send_link(rec.packet_bytes);

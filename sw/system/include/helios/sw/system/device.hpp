@@ -77,7 +77,7 @@ struct Status {
 // What the hardware delivered for camera frame `index` (0-based).
 struct HardwareFrame {
     uint64_t index = 0;
-    uint32_t features = 0;          // Harris features of this frame
+    uint32_t features = 0;  // Harris features of this frame
     // Frame index-1's features matched in this frame; absent on frame 0 (no earlier features)
     // and when Settings::features selects the priority queue.
     std::optional<PairList> pairs;

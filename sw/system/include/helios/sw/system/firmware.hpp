@@ -33,10 +33,10 @@ struct FirmwareConfig {
     Settings settings;
     Mode start_mode = Mode::kHover;
     ModeSwitching switching;
-    RansacConfig ransac;                  // sw/estimation defaults
-    color::ComponentOptions components;   // 8-connectivity, every component kept
-    TargetConfig target;                  // SORT, Kalman, undistortion, dot minimum mass
-    SetpointGains gains;                  // sw/link defaults
+    RansacConfig ransac;                 // sw/estimation defaults
+    color::ComponentOptions components;  // 8-connectivity, every component kept
+    TargetConfig target;                 // SORT, Kalman, undistortion, dot minimum mass
+    SetpointGains gains;                 // sw/link defaults
 };
 
 class Firmware {

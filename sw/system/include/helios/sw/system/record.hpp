@@ -43,17 +43,17 @@ struct HoverRecord {
 // colour, distortion correction, SORT + Kalman, the two-point pose. Runs on every frame that
 // delivered streaks, whatever the mode, so the filters are warm when the mode changes.
 struct TrackRecord {
-    bool ran = false;  // the hardware delivered streaks this frame
+    bool ran = false;                          // the hardware delivered streaks this frame
     std::vector<color::Component> components;  // all of them, connected_components' order
     std::array<std::optional<color::Component>, 2> dots;  // heaviest per colour (red, cyan)
-    std::array<std::optional<Point2>, 2> measured;  // the dots' centres, undistorted
-    TargetEstimate target;                          // filtered dots and the target's pose
+    std::array<std::optional<Point2>, 2> measured;        // the dots' centres, undistorted
+    TargetEstimate target;                                // filtered dots and the target's pose
 };
 
 struct FrameRecord {
-    uint64_t frame = 0;  // 0-based camera frame index
-    Settings settings;   // the settings this frame was processed with
-    HardwareFrame hw;    // what the device delivered
+    uint64_t frame = 0;        // 0-based camera frame index
+    Settings settings;         // the settings this frame was processed with
+    HardwareFrame hw;          // what the device delivered
     Mode mode = Mode::kHover;  // the mode whose estimate drove this frame's setpoint
     bool switched = false;     // the mode changed on this frame
     HoverRecord hover;
