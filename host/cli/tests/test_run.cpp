@@ -39,9 +39,15 @@ std::string slurp(const fs::path& p) {
 }
 
 std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
+    std::string q(1, '\'');
+    for (char c : s) {
+        if (c == '\'')
+            q.append("'\\''");
+        else
+            q.push_back(c);
+    }
+    q.push_back('\'');
+    return q;
 }
 
 class HeliosRun : public ::testing::Test {
@@ -57,8 +63,9 @@ protected:
 
     Result helios(const std::vector<std::string>& args) const {
         std::string cmd = quote(HELIOS_BINARY) + " run";
-        for (const std::string& a : args) cmd += " " + quote(a);
-        cmd += " >" + quote((tmp_ / "stdout").string()) + " 2>" + quote((tmp_ / "stderr").string());
+        for (const std::string& a : args) cmd.append(" ").append(quote(a));
+        cmd.append(" >").append(quote((tmp_ / "stdout").string()));
+        cmd.append(" 2>").append(quote((tmp_ / "stderr").string()));
         const int status = std::system(cmd.c_str());
         Result r;
         r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
