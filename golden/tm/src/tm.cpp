@@ -52,11 +52,48 @@ uint32_t tm_ssd(const cv::Mat& tmpl, const cv::Mat& search, TmFeature f, const T
     return s;
 }
 
-TmFrame tm_match_literal(const cv::Mat& tmpl, const cv::Mat& search,
-                         const std::vector<TmFeature>& feats, const TmConfig& cfg) {
+namespace {
+
+// Section 2's minimum and its neighbours, from any source of window SSDs `ssd(u, v)`.
+template <typename Ssd>
+TmPair best_window(TmFeature f, const TmArea& a, const Ssd& ssd) {
+    // Strictly smaller wins, scanning v then u: ties go to the first window in raster order.
+    uint32_t best = UINT32_MAX;
+    int bu = 0, bv = 0;
+    for (int v = a.v_lo; v <= a.v_hi; ++v)
+        for (int u = a.u_lo; u <= a.u_hi; ++u) {
+            const uint32_t s = ssd(u, v);
+            if (s < best) {
+                best = s;
+                bu = u;
+                bv = v;
+            }
+        }
+    TmPair p;
+    p.x = static_cast<uint32_t>(f.x);
+    p.y = static_cast<uint32_t>(f.y);
+    p.x2 = static_cast<uint32_t>(a.sx0 + bu + kTmAnchor);  // a valid window lies in the image
+    p.y2 = static_cast<uint32_t>(a.sy0 + bv + kTmAnchor);
+    p.ssd = best;
+    const int nu[4] = {bu - 1, bu + 1, bu, bu};
+    const int nv[4] = {bv, bv, bv - 1, bv + 1};
+    for (int k = 0; k < 4; ++k) {
+        if (nu[k] < a.u_lo || nu[k] > a.u_hi || nv[k] < a.v_lo || nv[k] > a.v_hi) continue;
+        p.ssd_nbr[k] = ssd(nu[k], nv[k]);
+        p.nbr_valid |= static_cast<uint8_t>(1u << k);
+    }
+    return p;
+}
+
+// Checks, drops and feature order of a frame (sections 1 and 3); `pair(f, area)` matches one
+// matchable feature.
+template <typename MatchOne>
+TmFrame match_frame(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
+                    const TmConfig& cfg, const MatchOne& pair) {
     check_image(tmpl, "template");
     check_image(search, "search");
     TmFrame out;
+    out.pairs.reserve(feats.size());
     for (const TmFeature& f : feats) {
         if (f.x < 0 || f.y < 0 || f.x >= tmpl.cols || f.y >= tmpl.rows)
             throw std::invalid_argument("tm_match: feature outside the template image");
@@ -65,34 +102,18 @@ TmFrame tm_match_literal(const cv::Mat& tmpl, const cv::Mat& search,
             ++out.dropped;
             continue;
         }
-        // Strictly smaller wins, scanning v then u: ties go to the first window in raster order.
-        uint32_t best = UINT32_MAX;
-        int bu = 0, bv = 0;
-        for (int v = a.v_lo; v <= a.v_hi; ++v)
-            for (int u = a.u_lo; u <= a.u_hi; ++u) {
-                const uint32_t s = tm_ssd(tmpl, search, f, a, u, v);
-                if (s < best) {
-                    best = s;
-                    bu = u;
-                    bv = v;
-                }
-            }
-        TmPair p;
-        p.x = static_cast<uint32_t>(f.x);
-        p.y = static_cast<uint32_t>(f.y);
-        p.x2 = static_cast<uint32_t>(a.sx0 + bu + kTmAnchor);  // a valid window lies in the image
-        p.y2 = static_cast<uint32_t>(a.sy0 + bv + kTmAnchor);
-        p.ssd = best;
-        const int nu[4] = {bu - 1, bu + 1, bu, bu};
-        const int nv[4] = {bv, bv, bv - 1, bv + 1};
-        for (int k = 0; k < 4; ++k) {
-            if (nu[k] < a.u_lo || nu[k] > a.u_hi || nv[k] < a.v_lo || nv[k] > a.v_hi) continue;
-            p.ssd_nbr[k] = tm_ssd(tmpl, search, f, a, nu[k], nv[k]);
-            p.nbr_valid |= static_cast<uint8_t>(1u << k);
-        }
-        out.pairs.push_back(p);
+        out.pairs.push_back(pair(f, a));
     }
     return out;
+}
+
+}  // namespace
+
+TmFrame tm_match_literal(const cv::Mat& tmpl, const cv::Mat& search,
+                         const std::vector<TmFeature>& feats, const TmConfig& cfg) {
+    return match_frame(tmpl, search, feats, cfg, [&](TmFeature f, const TmArea& a) {
+        return best_window(f, a, [&](int u, int v) { return tm_ssd(tmpl, search, f, a, u, v); });
+    });
 }
 
 namespace {
@@ -132,26 +153,15 @@ struct SearchWorkspace {
 
 TmFrame tm_match(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
                  const TmConfig& cfg) {
-    check_image(tmpl, "template");
-    check_image(search, "search");
-    TmFrame out;
-    out.pairs.reserve(feats.size());
     auto ws = std::make_unique<SearchWorkspace>();
     std::array<int16_t, kTmTemplate * kTmTemplate> t{};
-    for (const TmFeature& f : feats) {
-        if (f.x < 0 || f.y < 0 || f.x >= tmpl.cols || f.y >= tmpl.rows)
-            throw std::invalid_argument("tm_match: feature outside the template image");
-        const TmArea a = tm_area(f, cfg, tmpl.size(), search.size());
-        if (!a.matchable()) {
-            ++out.dropped;
-            continue;
-        }
+    return match_frame(tmpl, search, feats, cfg, [&](TmFeature f, const TmArea& a) {
         for (int i = 0; i < kTmTemplate; ++i) {
             const uint8_t* src = tmpl.ptr<uint8_t>(f.y - kTmAnchor + i) + (f.x - kTmAnchor);
             for (int j = 0; j < kTmTemplate; ++j) t[i * kTmTemplate + j] = src[j];
         }
-        // Only the pixels of valid windows are copied; the rest of the area stays as it was
-        // and feeds only windows that are never read.
+        // Only the pixels of valid windows are copied; the rest of the area keeps what an
+        // earlier feature left and feeds only windows that are never read.
         const int c0 = a.u_lo, c1 = a.u_hi + kTmTemplate - 1;
         for (int r = a.v_lo; r <= a.v_hi + kTmTemplate - 1; ++r) {
             const uint8_t* src = search.ptr<uint8_t>(a.sy0 + r) + a.sx0;
@@ -159,37 +169,10 @@ TmFrame tm_match(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<T
             for (int c = c0; c <= c1; ++c) dst[c] = src[c];
         }
         ssd_all_windows(ws->area.data(), t.data(), a.v_lo, a.v_hi, ws->ssd.data());
-        const auto S = [&](int u, int v) {
+        return best_window(f, a, [&](int u, int v) {
             return static_cast<uint32_t>(ws->ssd[static_cast<size_t>(v * kTmSearchCols + u)]);
-        };
-        // Strictly smaller wins, scanning v then u: ties go to the first window in raster order.
-        uint32_t best = UINT32_MAX;
-        int bu = 0, bv = 0;
-        for (int v = a.v_lo; v <= a.v_hi; ++v)
-            for (int u = a.u_lo; u <= a.u_hi; ++u) {
-                const uint32_t s = S(u, v);
-                if (s < best) {
-                    best = s;
-                    bu = u;
-                    bv = v;
-                }
-            }
-        TmPair p;
-        p.x = static_cast<uint32_t>(f.x);
-        p.y = static_cast<uint32_t>(f.y);
-        p.x2 = static_cast<uint32_t>(a.sx0 + bu + kTmAnchor);
-        p.y2 = static_cast<uint32_t>(a.sy0 + bv + kTmAnchor);
-        p.ssd = best;
-        const int nu[4] = {bu - 1, bu + 1, bu, bu};
-        const int nv[4] = {bv, bv, bv - 1, bv + 1};
-        for (int k = 0; k < 4; ++k) {
-            if (nu[k] < a.u_lo || nu[k] > a.u_hi || nv[k] < a.v_lo || nv[k] > a.v_hi) continue;
-            p.ssd_nbr[k] = S(nu[k], nv[k]);
-            p.nbr_valid |= static_cast<uint8_t>(1u << k);
-        }
-        out.pairs.push_back(p);
-    }
-    return out;
+        });
+    });
 }
 
 uint64_t tm_marker(const TmFrame& f) {
