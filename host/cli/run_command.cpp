@@ -436,6 +436,7 @@ int run_run(const RunOptions& opt) {
     std::vector<uint8_t> sent, received;
     Stat features, pairs, inliers, wall, cycles;
     std::optional<sw::system::Mismatch> mismatch;
+    sw::system::LinkComparison link_check;
     cv::Size size;
     Progress progress(opt.progress, planned);
     const auto t0 = std::chrono::steady_clock::now();
@@ -462,6 +463,7 @@ int run_run(const RunOptions& opt) {
             static_cast<double>(firmware.size());
         if (recs.size() == 2) {
             mismatch = sw::system::compare_records(recs[0], recs[1]);
+            if (!mismatch) mismatch = link_check.push(recs[0], recs[1]);
             if (mismatch) break;
         }
         const FrameRecord& r = recs.back();  // the device under test's record
@@ -652,10 +654,13 @@ int run_run(const RunOptions& opt) {
     }
     s["wall_ms_per_frame"] = wall.to_json();
     s["wall_seconds"] = elapsed;
-    s["link"] = {{"bytes_sent", sent.size()},
-                 {"bytes_received", received.size()},
-                 {"received_equals_sent", received == sent},
-                 {"packets_decoded", decoded}};
+    s["link"] = {
+        {"bytes_sent", sent.size()},
+        {"bytes_received", received.size()},
+        // What arrived is what was sent, up to the bytes still on the line.
+        {"received_matches_sent", received.size() <= sent.size() &&
+                                      std::equal(received.begin(), received.end(), sent.begin())},
+        {"packets_decoded", decoded}};
     s["settings"] = json::parse(default_config_json());  // shape of the config file
     {
         const auto& st = cfg.settings;
@@ -720,6 +725,9 @@ int run_run(const RunOptions& opt) {
     if (names.size() == 2)
         std::printf("  bit-exact: %s and %s agree on every frame, every result and packet byte\n",
                     names[0].c_str(), names[1].c_str());
+    if (!opt.trace.empty() &&
+        std::all_of(names.begin(), names.end(), [](const std::string& n) { return n == "golden"; }))
+        std::printf("  trace: none written, the golden models have no waveform\n");
     std::printf("  wrote %s: pictures in %s\n", staged.final_dir().c_str(),
                 (staged.final_dir() / "index.html").c_str());
     return 0;

@@ -175,7 +175,8 @@ TEST_F(HeliosRun, BuiltInHoverScenarioWritesEveryOutput) {
     EXPECT_GT(s["per_frame"]["pairs"]["min"].get<double>(), 100);
     // One 19-byte packet per frame, as sent and looped back.
     EXPECT_EQ(fs::file_size(out / "setpoints.bin"), 90u * 19u);
-    EXPECT_EQ(s["link"]["received_equals_sent"], true);
+    EXPECT_EQ(s["link"]["received_matches_sent"], true);
+    EXPECT_EQ(s["link"]["bytes_received"], 90u * 19u) << "a loopback has nothing in flight";
     EXPECT_EQ(s["link"]["packets_decoded"], 90);
     EXPECT_NE(slurp(out / "index.html").find("motion.png"), std::string::npos);
     EXPECT_EQ(slurp(out / "index.html").find("http"), std::string::npos) << "external resource";
@@ -259,6 +260,53 @@ TEST_F(HeliosRun, DirectoryOfImagesInBothModes) {
         helios({(tmp() / "in").string(), "--frames", "3", "--out", (tmp() / "three").string()});
     ASSERT_EQ(r.rc, 0) << r.err;
     EXPECT_EQ(summary(tmp() / "three")["frames"], 3);
+}
+
+TEST_F(HeliosRun, PriorityQueueSettingsFromTheConfigFile) {
+    write_dir(tmp() / "in", drifting_frames(4));
+    {
+        std::ofstream(tmp() / "pq.json")
+            << R"({"features": "pq", "pq": {"min_dist": 9}, "harris": {"threshold": 1}})";
+    }
+    const fs::path out = tmp() / "pq";
+    const Result r = helios(
+        {(tmp() / "in").string(), "--config", (tmp() / "pq.json").string(), "--out", out.string()});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const json s = summary(out);
+    EXPECT_EQ(s["settings"]["features"], "pq");
+    EXPECT_EQ(s["settings"]["pq"]["min_dist"], 9);
+    EXPECT_EQ(s["settings"]["harris"]["threshold"], 1);
+    // The 20 strongest features of each frame, correlated with the previous list (thesis
+    // 3.4.1): a frame without any correct pair would have no estimate.
+    EXPECT_LE(s["per_frame"]["pairs"]["max"].get<double>(), 20.0);
+    EXPECT_EQ(csv_row(out / "frames.csv", 0).at("d_tx"), "");
+    for (std::size_t k = 1; k < 4; ++k)
+        EXPECT_NE(csv_row(out / "frames.csv", k).at("d_tx"), "") << k;
+}
+
+TEST_F(HeliosRun, CalibrationFileUndistortsTheDots) {
+    // The track scenario's own lens written as OpenCV writes a calibration: the run is the
+    // same as with the built-in lens.
+    {
+        std::ofstream(tmp() / "lens.yml")
+            << "%YAML:1.0\n---\nimage_width: 320\nimage_height: 240\n"
+               "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+               "   data: [ 260., 0., 160., 0., 260., 120., 0., 0., 1. ]\n"
+               "distortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n   dt: d\n"
+               "   data: [ -0.30, 0.09, 0., 0., 0. ]\n";
+    }
+    const fs::path a = tmp() / "builtin", b = tmp() / "file";
+    ASSERT_EQ(helios({"--scenario", "track", "--frames", "20", "--out", a.string()}).rc, 0);
+    const Result r = helios({"--scenario", "track", "--frames", "20", "--calibration",
+                             (tmp() / "lens.yml").string(), "--out", b.string()});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_EQ(summary(b)["calibration"], (tmp() / "lens.yml").string());
+    EXPECT_EQ(slurp(a / "setpoints.bin"), slurp(b / "setpoints.bin"));
+    EXPECT_EQ(summary(a)["error"]["dots"], summary(b)["error"]["dots"]);
+    // A calibration made for other frames is refused.
+    const std::string other =
+        std::string(HELIOS_OPENCV_SAMPLE_DATA) + "/left_intrinsics.yml";  // 640x480
+    expect_bad({"--scenario", "track", "--calibration", other}, "is for 640x480 frames");
 }
 
 TEST_F(HeliosRun, VideoFileWrittenByVideoWriter) {

@@ -2,6 +2,7 @@
 // Field-by-field comparison of two frame records, stopping at the first difference.
 #include "helios/sw/system/compare.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <string_view>
@@ -212,14 +213,28 @@ std::optional<Mismatch> compare_records(const FrameRecord& a, const FrameRecord&
            [&](const std::string& i, uint8_t x, uint8_t y) {
                d.field("packet", i, uint32_t{x}, uint32_t{y});
            });
-    d.list("link", "byte", a.link_received, b.link_received,
-           [&](const std::string& i, uint8_t x, uint8_t y) {
-               d.field("link", i, uint32_t{x}, uint32_t{y});
-           });
     if (!d.found()) return std::nullopt;
     Mismatch m = d.mismatch();
     m.cycles = a.hw.cycles ? a.hw.cycles : b.hw.cycles;
     return m;
+}
+
+std::optional<Mismatch> LinkComparison::push(const FrameRecord& a, const FrameRecord& b) {
+    expected_.insert(expected_.end(), a.link_received.begin(), a.link_received.end());
+    actual_.insert(actual_.end(), b.link_received.begin(), b.link_received.end());
+    const std::size_t n = std::min(expected_.size(), actual_.size());
+    for (; checked_ < n; ++checked_)
+        if (expected_[checked_] != actual_[checked_]) {
+            Mismatch m;
+            m.frame = a.frame;
+            m.block = "link";
+            m.item = "received byte " + std::to_string(checked_);
+            m.expected = std::to_string(expected_[checked_]);
+            m.actual = std::to_string(actual_[checked_]);
+            m.cycles = a.hw.cycles ? a.hw.cycles : b.hw.cycles;
+            return m;
+        }
+    return std::nullopt;
 }
 
 }  // namespace helios::sw::system

@@ -114,7 +114,7 @@ TEST(Firmware, HoverEstimatesTheSceneAndSendsOnePacketPerFrame) {
     }
     // The accumulated pose composes the three steps.
     EXPECT_NEAR(recs[3].hover.sample.rotation, 3 * step.theta, 6e-3);
-    // One 19-byte frame per camera frame, sequence = frame number, looped back as sent.
+    // One 19-byte frame per camera frame, sequence = frame number, looped back at once.
     ASSERT_EQ(dev.sent.size(), 4 * kSetpointFrameSize);
     StreamDecoder dec;
     const auto frames = dec.push(dev.sent);
@@ -243,6 +243,31 @@ TEST(Compare, FindsTheFirstDifferenceAndNamesIt) {
     s = a1;
     s.hw.cycles = 1234;
     EXPECT_FALSE(compare_records(a1, s));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Compare, LinkBytesMayLagButNeverDiffer) {
+    FrameRecord a, b;
+    LinkComparison link;
+    a.link_received = {1, 2, 3};
+    b.link_received = {1};  // two bytes still on the line
+    EXPECT_FALSE(link.push(a, b));
+    a.link_received = {4};
+    b.link_received = {2, 3, 4};
+    EXPECT_FALSE(link.push(a, b));
+    a.frame = b.frame = 2;
+    a.link_received = {5, 6};
+    b.link_received = {5, 7};
+    const auto m = link.push(a, b);
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->frame, 2u);
+    EXPECT_EQ(m->block, "link");
+    EXPECT_EQ(m->item, "received byte 5");
+    EXPECT_EQ(m->expected, "6");
+    EXPECT_EQ(m->actual, "7");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "helios/sw/system/record.hpp"
 
@@ -27,8 +28,22 @@ struct Mismatch {
 // Every field that one back end could make differently from the other: the hardware's results
 // item by item (feature count, every pair and its SSDs, every list entry, every streak, the
 // error flags and counters), every estimate (bit for bit: the same inputs through the same
-// code give the same doubles), the mode and every byte handed to and received from the link.
-// Not compared: HardwareFrame::cycles, which only a co-simulation has.
+// code give the same doubles), the mode, the setpoint and every byte handed to the link. Not
+// compared: HardwareFrame::cycles, which only a co-simulation has, and the bytes received
+// (LinkComparison).
 std::optional<Mismatch> compare_records(const FrameRecord& expected, const FrameRecord& actual);
+
+// The bytes that arrived at the far end of each back end's link, as streams: a serial line
+// delivers a packet while later frames are processed, so one back end may be some bytes
+// behind the other (the golden loopback is never behind). Every byte both have received must
+// agree; a difference is reported at the frame whose record brought the later of the two.
+class LinkComparison {
+public:
+    std::optional<Mismatch> push(const FrameRecord& expected, const FrameRecord& actual);
+
+private:
+    std::vector<uint8_t> expected_, actual_;
+    std::size_t checked_ = 0;
+};
 
 }  // namespace helios::sw::system

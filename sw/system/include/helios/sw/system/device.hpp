@@ -103,7 +103,8 @@ public:
     // processes it and software collects what its interrupts announced.
     virtual HardwareFrame process(std::span<const uint16_t> rgb565) = 0;
     // The autopilot's serial line: bytes handed to the transmitter, and what arrived at the
-    // other end since the last call.
+    // other end since the last call (a serial line may still be sending earlier bytes: the
+    // main loop never waits for them).
     virtual void send_link(std::span<const uint8_t> bytes) = 0;
     virtual std::vector<uint8_t> received_link() = 0;
 };
