@@ -307,6 +307,8 @@ std::string motion_plot(const std::vector<Row>& rows, bool truth, const fs::path
     g << "set terminal pngcairo size 900,900 font 'sans,10'\nset output 'motion.png'\n"
          "set datafile missing 'NaN'\nset multiplot layout 3,1 title 'Accumulated motion, frame k "
          "onto frame 0 (thesis Fig. 4.1)'\nset grid\nset key top left\nset xlabel 'frame'\n"
+      // An explicit range: a one-frame run would leave gnuplot an empty one.
+      << "set xrange [0:" << std::max<uint64_t>(1, rows.back().frame) << "]\n"
       << "set ylabel 'rotation (deg)'\nplot '.motion.dat' u 1:2 w l lw 2 t 'estimated'"
       << (truth ? ", '' u 1:6 w l dt 2 lw 2 t 'ground truth'" : "") << "\n"
       << "set ylabel 'scale'\nplot '.motion.dat' u 1:3 w l lw 2 t 'estimated'"
@@ -321,7 +323,28 @@ std::string motion_plot(const std::vector<Row>& rows, bool truth, const fs::path
 }
 
 // Fig. 5.6: measured dot positions against the Kalman estimates, in the image.
-std::string dots_plot(const std::vector<Row>& rows, bool truth, const fs::path& dir) {
+std::string dots_plot(const std::vector<Row>& rows, bool truth, cv::Size frame,
+                      const fs::path& dir) {
+    // Explicit ranges per dot, its points or the frame where it has none: a dot never seen
+    // leaves its panel without data, which gnuplot cannot autoscale.
+    std::array<cv::Rect2d, 2> range;
+    for (std::size_t k = 0; k < 2; ++k) {
+        double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+        const auto extend = [&](const std::optional<Point2>& q) {
+            if (!q) return;
+            x0 = std::min(x0, q->x);
+            x1 = std::max(x1, q->x);
+            y0 = std::min(y0, q->y);
+            y1 = std::max(y1, q->y);
+        };
+        for (const Row& r : rows) {
+            extend(r.measured[k]);
+            if (r.filtered[k].valid) extend(r.filtered[k].position);
+            if (r.truth) extend(r.truth->dots[k]);
+        }
+        range[k] = x0 <= x1 ? cv::Rect2d(x0 - 10, y0 - 10, x1 - x0 + 20, y1 - y0 + 20)
+                            : cv::Rect2d(0, 0, frame.width, frame.height);
+    }
     {
         std::ofstream d(dir / ".dots.dat");
         auto p = [&](const std::optional<Point2>& q) {
@@ -344,12 +367,15 @@ std::string dots_plot(const std::vector<Row>& rows, bool truth, const fs::path& 
     std::ostringstream g;
     g << "set terminal pngcairo size 1000,520 font 'sans,10'\nset output 'dots.png'\n"
          "set datafile missing 'NaN'\nset multiplot layout 1,2 title 'Measured dots against the "
-         "Kalman estimates, undistorted pixels (thesis Fig. 5.6)'\nset grid\nset yrange [*:*] "
-         "reverse\nset size ratio -1\nset xlabel 'x (px)'\nset ylabel 'y (px)'\nset key outside "
+         "Kalman estimates, undistorted pixels (thesis Fig. 5.6)'\nset grid\n"
+      << "set size ratio -1\nset xlabel 'x (px)'\nset ylabel 'y (px)'\nset key outside "
          "bottom center horizontal\n";
     const char* names[2] = {"red", "cyan"};
     for (int k = 0; k < 2; ++k) {
         const int c = 2 + 6 * k;
+        const cv::Rect2d& b = range[static_cast<std::size_t>(k)];
+        g << "set xrange [" << std::floor(b.x) << ":" << std::ceil(b.x + b.width) << "]\n"
+          << "set yrange [" << std::ceil(b.y + b.height) << ":" << std::floor(b.y) << "]\n";
         g << "set title '" << names[k] << " dot'\nplot '.dots.dat' u " << c << ':' << c + 1
           << " w p pt 9 ps 0.8 lc rgb '#d02020' t 'measured', '' u " << c + 2 << ':' << c + 3
           << " w p pt 2 ps 0.8 lc rgb '#20a020' t 'Kalman'";
@@ -524,7 +550,7 @@ int run_run(const RunOptions& opt) {
         return r.measured[0] || r.measured[1] || r.filtered[0].valid || r.filtered[1].valid;
     });
     if (any_dots) {
-        run_gnuplot(staged.dir(), dots_plot(rows, has_truth, staged.dir()));
+        run_gnuplot(staged.dir(), dots_plot(rows, has_truth, size, staged.dir()));
         plots.push_back("dots.png");
     }
     std::error_code ec;

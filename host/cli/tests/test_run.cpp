@@ -262,6 +262,24 @@ TEST_F(HeliosRun, DirectoryOfImagesInBothModes) {
     EXPECT_EQ(summary(tmp() / "three")["frames"], 3);
 }
 
+// The plots of a run with one frame, and of a target with only one of its dots, still draw.
+TEST_F(HeliosRun, OneFrameAndOneDotStillPlot) {
+    std::vector<cv::Mat> frames = drifting_frames(2);
+    for (cv::Mat& f : frames) cv::circle(f, {100, 100}, 8, cv::Scalar(40, 40, 220), cv::FILLED);
+    write_dir(tmp() / "one", {frames[0]});
+    write_dir(tmp() / "red", frames);
+    const Result a = helios({(tmp() / "one").string(), "--out", (tmp() / "a").string()});
+    ASSERT_EQ(a.rc, 0) << a.err;
+    EXPECT_EQ(summary(tmp() / "a")["frames"], 1);
+    EXPECT_GT(fs::file_size(tmp() / "a" / "motion.png"), 0u);
+    const Result b =
+        helios({(tmp() / "red").string(), "--mode", "track", "--out", (tmp() / "b").string()});
+    ASSERT_EQ(b.rc, 0) << b.err;
+    EXPECT_GT(fs::file_size(tmp() / "b" / "dots.png"), 0u);
+    EXPECT_EQ(csv_row(tmp() / "b" / "frames.csv", 1).at("cyan_measured_x"), "");
+    EXPECT_NE(csv_row(tmp() / "b" / "frames.csv", 1).at("red_measured_x"), "");
+}
+
 TEST_F(HeliosRun, PriorityQueueSettingsFromTheConfigFile) {
     write_dir(tmp() / "in", drifting_frames(4));
     {
