@@ -191,6 +191,7 @@ TEST_F(HeliosRun, BuiltInHoverScenarioWritesEveryOutput) {
     EXPECT_EQ(row0.at("d_scale"), "");
     EXPECT_NE(csv_row(out / "frames.csv", 1).at("d_scale"), "");
     EXPECT_NE(r.out.find("index.html"), std::string::npos) << "the summary says where";
+    EXPECT_EQ(r.err, "") << "no progress output when stderr is not a terminal";
 }
 
 TEST_F(HeliosRun, BuiltInTrackScenarioFollowsTheDotsThroughLossAndOcclusion) {
