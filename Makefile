@@ -36,7 +36,7 @@ synth: deps configure
 
 # The main job: both built-in scenarios (docs/run.md) through the on-board main loop on
 # RUN_BACKEND, into out/run/hover and out/run/track, each with an index.html of its pictures.
-RUN_BACKEND ?= golden
+RUN_BACKEND ?= both
 run: deps configure
 	cmake --build $(BUILD) -j$(JOBS) --target helios
 	$(BUILD)/helios run --scenario hover --backend $(RUN_BACKEND) --out out/run/hover

@@ -2,9 +2,11 @@
 // The registry of back ends, and the build's list.
 #include "run_backends.hpp"
 
+#include <cstdint>
 #include <stdexcept>
 
 #include "helios/golden/system_device.hpp"
+#include "helios/tb/system/rtl_device.hpp"
 
 namespace helios::app {
 
@@ -39,7 +41,21 @@ BackendRegistry default_backends() {
     BackendRegistry r;
     r.add("golden", "the golden models (golden/system), no RTL, faster than a camera",
           [](const BackendOptions&) { return std::make_unique<golden::GoldenDevice>(); });
-    // The verilated system top registers here as "rtl" once tb/system provides its Device.
+    r.add("rtl",
+          "the verilated system top (tb/system): registers, interrupts, SRAM and UART, clock by "
+          "clock",
+          [](const BackendOptions& o) {
+              tb::system::RtlDeviceOptions ro;
+              ro.trace_path = o.trace;
+              if (o.trace_frames) {
+                  ro.trace_first = o.trace_frames->first;
+                  ro.trace_last = o.trace_frames->second;
+              } else if (!o.trace.empty()) {
+                  ro.trace_first = 0;
+                  ro.trace_last = UINT64_MAX;
+              }
+              return std::make_unique<tb::system::RtlDevice>(ro);
+          });
     return r;
 }
 

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The on-board main loop and the device interface it drives: one software, two back ends (the
 # verilated system top in tb/system, the golden models in golden/system).
-add_library(helios_sw_system STATIC src/firmware.cpp src/compare.cpp)
+add_library(helios_sw_system STATIC src/firmware.cpp src/compare.cpp src/settings.cpp)
 target_include_directories(helios_sw_system PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(helios_sw_system PUBLIC helios_formats helios_sw_color helios_sw_estimation
     helios_sw_tracking helios_sw_link helios_sw_pq)

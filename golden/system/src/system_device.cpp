@@ -24,31 +24,6 @@ HsvBounds bounds_of(const sw::system::HsvBox& b) {
     return HsvBounds{b.h_lo, b.h_hi, b.s_lo, b.s_hi, b.v_lo, b.v_hi, b.enable};
 }
 
-void check_settings(const sw::system::Settings& s) {
-    using namespace sw::system;
-    const auto fail = [](const std::string& what) {
-        throw std::invalid_argument("golden device: " + what);
-    };
-    if (s.width < kMinFrameWidth || s.width > kMaxFrameWidth || s.height < kMinFrameHeight ||
-        s.height > kMaxFrameHeight)
-        fail("frame size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-             " is outside " + std::to_string(kMinFrameWidth) + "x" +
-             std::to_string(kMinFrameHeight) + " .. " + std::to_string(kMaxFrameWidth) + "x" +
-             std::to_string(kMaxFrameHeight));
-    if (s.harris_threshold > kHarrisMaxThreshold)
-        fail("Harris threshold " + std::to_string(s.harris_threshold) + " does not fit 13 bits");
-    const PqConfig pq;
-    if (s.pq_min_dist > pq.max_dist())
-        fail("priority-queue minimum distance " + std::to_string(s.pq_min_dist) + " does not fit " +
-             std::to_string(pq.dist_bits()) + " bits");
-    // tm_core's search_dx_i / search_dy_i are 11 and 10 bits signed (docs/tm.md, Ports).
-    if (s.search_dx < -1024 || s.search_dx > 1023 || s.search_dy < -512 || s.search_dy > 511)
-        fail("search offset (" + std::to_string(s.search_dx) + ", " + std::to_string(s.search_dy) +
-             ") does not fit 11 / 10 bits");
-    for (const HsvBox& b : s.colors)
-        if (b.h_lo > 179 || b.h_hi > 179) fail("a colour box's hue is outside 0..179");
-}
-
 }  // namespace
 
 GoldenDevice::GoldenDevice() : gray_lut_(kWords), label_lut_(kWords, 0) {
@@ -56,7 +31,7 @@ GoldenDevice::GoldenDevice() : gray_lut_(kWords), label_lut_(kWords, 0) {
 }
 
 void GoldenDevice::configure(const sw::system::Settings& settings) {
-    check_settings(settings);
+    sw::system::validate(settings);
     settings_ = settings;
     configured_ = true;
     if (settings_.colors != label_boxes_ || frame_ == 0) rebuild_labels();
@@ -115,7 +90,12 @@ sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565
     }
 
     prev_gray_ = gray;
-    prev_features_ = std::move(features);
+    // The matcher gets every frame but only the features of frames it serves (docs/system.md):
+    // after a priority-queue frame it matches an empty list.
+    if (settings_.features == FeatureSource::kTemplateMatch)
+        prev_features_ = std::move(features);
+    else
+        prev_features_.clear();
     return out;
 }
 

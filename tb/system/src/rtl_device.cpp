@@ -93,6 +93,7 @@ void RtlDevice::write_reg(uint32_t addr, uint32_t value) {
 }
 
 void RtlDevice::configure(const Settings& s) {
+    sw::system::validate(s);
     Impl& d = *impl_;
     const auto put = [&](uint32_t addr, uint32_t value, auto member) {
         if (!d.written || (*d.written).*member != s.*member) d.write(addr, value);
@@ -232,20 +233,18 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
 void RtlDevice::send_link(std::span<const uint8_t> bytes) {
     Impl& d = *impl_;
     for (uint8_t b : bytes) {
-        // The queue holds 32 bytes; wait for room rather than lose a byte.
-        while (hr::UartFull::get(d.read(hr::kUartStatus)))
-            d.sim.run_until([] { return false; }, 1000);
+        // The queue holds 32 bytes; wait for room rather than lose a byte, as firmware would.
+        for (int guard = 0; hr::UartFull::get(d.read(hr::kUartStatus)); ++guard) {
+            if (guard > 10'000) throw std::runtime_error("rtl device: the UART never drained");
+            for (int i = 0; i < 1000; ++i) d.sim.tick();
+        }
         d.write(hr::kUartTx, b);
     }
 }
 
 std::vector<uint8_t> RtlDevice::received_link() {
+    // What the harness's receiver has decoded off the line so far; the rest is on its way.
     Impl& d = *impl_;
-    // Until the line is idle: every byte handed over has reached the far end.
-    for (int guard = 0; hr::UartBusy::get(d.read(hr::kUartStatus)) || d.uart.receiving(); ++guard) {
-        if (guard > 10'000) throw std::runtime_error("rtl device: the UART never went idle");
-        d.sim.run_until([] { return false; }, 1000);
-    }
     if (d.uart.framing_errors() > 0) throw std::runtime_error("rtl device: UART framing error");
     return d.uart.take();
 }

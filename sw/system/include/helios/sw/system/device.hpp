@@ -57,6 +57,11 @@ struct Settings {
     friend bool operator==(const Settings&, const Settings&) = default;
 };
 
+// Throws std::invalid_argument (one line) for a setting the hardware cannot hold: a frame size
+// outside kMin/kMaxFrame*, a threshold, distance or offset wider than its register, a hue above
+// 179. Every back end calls it in configure(), so all refuse the same settings.
+void validate(const Settings& settings);
+
 // The template matcher's list of one frame pair.
 struct PairList {
     std::vector<formats::tm::Pair> pairs;
@@ -79,7 +84,9 @@ struct HardwareFrame {
     uint64_t index = 0;
     uint32_t features = 0;  // Harris features of this frame
     // Frame index-1's features matched in this frame; absent on frame 0 (no earlier features)
-    // and when Settings::features selects the priority queue.
+    // and when Settings::features selects the priority queue. The matcher sees every frame but
+    // is given the features only of frames it serves, so after a priority-queue frame the list
+    // is empty (and present).
     std::optional<PairList> pairs;
     // The priority queue's list of this frame; absent when the template matcher is selected.
     std::optional<std::vector<formats::Feature>> list;
