@@ -29,3 +29,8 @@ target_link_libraries(test_helios_run PRIVATE helios_data nlohmann_json::nlohman
     opencv_imgproc opencv_imgcodecs opencv_videoio GTest::gtest_main)
 add_dependencies(test_helios_run helios)
 gtest_discover_tests(test_helios_run PROPERTIES LABELS cli)
+
+# The system issue's end-to-end check: both scenarios, golden and RTL in lockstep.
+add_test(NAME helios_run_both COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_run_both.sh
+    $<TARGET_FILE:helios>)
+set_tests_properties(helios_run_both PROPERTIES LABELS system)

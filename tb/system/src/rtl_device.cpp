@@ -71,7 +71,8 @@ struct RtlDevice::Impl {
     AxilMaster bus;
     UartMonitor uart;
     std::optional<Settings> written;  // what the registers hold
-    uint64_t frames = 0;
+    uint64_t frames = 0;     // process() calls
+    uint64_t hw_frames = 0;  // frames since the hardware's last (soft) reset
     uint64_t reads = 0;
 };
 
@@ -140,12 +141,13 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
                                     " pixels for a " + std::to_string(s.width) + "x" +
                                     std::to_string(s.height) + " setting");
     const uint64_t k = d.frames++;
+    const uint64_t hk = d.hw_frames++;
     if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
 
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
     // The matcher sees every frame (docs/system.md): list n matches frame n-1 into frame n.
-    bool want_pairs = tm && k > 0;
+    bool want_pairs = tm && hk > 0;
     bool want_list = !tm;
     bool want_streaks = s.color_enable;
     bool want_features = true;
@@ -173,7 +175,7 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
             want_features = false;
         }
         // A list of an earlier frame (one the priority queue served) is not this frame's.
-        if (hr::IrqPairsDone::get(cause) && want_pairs && d.read(hr::kPairsFrame) == k) {
+        if (hr::IrqPairsDone::get(cause) && want_pairs && d.read(hr::kPairsFrame) == hk) {
             sw::system::PairList list;
             const uint32_t count = d.read(hr::kPairsCount);
             list.dropped = d.read(hr::kPairsDropped);
@@ -228,6 +230,26 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     if (!d.opt.trace_path.empty() && k == d.opt.trace_last) d.sim.close_trace();
     if (!d.sram.ok()) throw std::runtime_error("rtl device: " + d.sram.error());
     return out;
+}
+
+void RtlDevice::abort_frame(std::span<const uint16_t> rgb565, size_t pixels) {
+    Impl& d = *impl_;
+    if (!d.written) configure(Settings{});
+    const Settings& s = *d.written;
+    if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height) ||
+        pixels == 0 || pixels >= rgb565.size())
+        throw std::invalid_argument("rtl device: abort_frame needs a part of a whole frame");
+    for (size_t i = 0; i < pixels; ++i)
+        d.camera.push(Beat{rgb565[i], (i + 1) % static_cast<size_t>(s.width) == 0, i == 0});
+    if (!d.sim.run_until([&] { return d.camera.idle(); }, d.opt.watchdog))
+        throw std::runtime_error("rtl device: the cut frame's pixels were not taken");
+    d.write(hr::kControl, d.read(hr::kControl) | static_cast<uint32_t>(hr::ControlSoftReset::put(1)));
+    for (int i = 0; i < 16; ++i) d.sim.tick();
+    d.write(hr::kErrClear, 0xF);
+    d.write(hr::kIrqStatus, 0x3F);
+    d.write(hr::kCntClear, 1);
+    d.hw_frames = 0;
+    ++d.frames;
 }
 
 void RtlDevice::send_link(std::span<const uint8_t> bytes) {

@@ -45,6 +45,13 @@ public:
     void send_link(std::span<const uint8_t> bytes) override;
     std::vector<uint8_t> received_link() override;
 
+    // A frame cut short by a soft reset: the first pixels of `rgb565` go in, CONTROL.SOFT_RESET
+    // is written while the camera is in mid-frame, the rest of the frame is dropped (the
+    // camera's next frame starts with its tuser), and the error flags, interrupts and counters
+    // the cut left are cleared. The hardware then starts afresh: the next process() is its
+    // frame 0 (no pairs), as for a golden back end built anew.
+    void abort_frame(std::span<const uint16_t> rgb565, size_t pixels);
+
     const RtlFrameStats& last_stats() const { return stats_; }
     uint64_t cycle() const;
 

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: Apache-2.0
+// The system top against the golden back end, frame by frame: settings changes, mode switches, a soft reset, and its cycles.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "helios/formats/registers.hpp"
+#include "helios/golden/rgb565.hpp"
+#include "helios/golden/system_device.hpp"
+#include "helios/tb/gtest_support.hpp"
+#include "helios/tb/random.hpp"
+#include "helios/tb/system/rtl_device.hpp"
+
+namespace hs = helios::sw::system;
+namespace hr = helios::formats::regs;
+using helios::tb::system::RtlDevice;
+using helios::tb::system::RtlDeviceOptions;
+
+namespace {
+
+// A color photograph moved by (dx, dy) whole pixels, with the thesis's red and cyan dots drawn
+// on it, as RGB565 (raster order).
+std::vector<uint16_t> scene(const cv::Mat& bgr, int dx, int dy, cv::Size size) {
+    cv::Mat m(size, CV_8UC3);
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
+    cv::warpAffine(bgr, m, shift, size, cv::INTER_NEAREST, cv::BORDER_REFLECT);
+    cv::circle(m, {size.width / 3 + dx, size.height / 2 + dy}, 6, {0, 0, 230}, cv::FILLED);
+    cv::circle(m, {2 * size.width / 3 + dx, size.height / 2}, 5, {230, 230, 0}, cv::FILLED);
+    cv::Mat rgb;
+    cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
+    return helios::golden::rgb888_to_rgb565(rgb);
+}
+
+cv::Mat photograph() {
+    const cv::Mat m = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png");
+    if (m.empty()) throw std::runtime_error("cannot read fruits_160x120.png");
+    return m;
+}
+
+// Every result of one frame, the golden back end's first.
+void expect_same(const hs::HardwareFrame& g, const hs::HardwareFrame& r, uint64_t frame) {
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    EXPECT_EQ(r.index, g.index);
+    EXPECT_EQ(r.features, g.features);
+    ASSERT_EQ(r.pairs.has_value(), g.pairs.has_value());
+    if (g.pairs) {
+        EXPECT_EQ(r.pairs->dropped, g.pairs->dropped);
+        ASSERT_EQ(r.pairs->pairs.size(), g.pairs->pairs.size());
+        for (size_t i = 0; i < g.pairs->pairs.size(); ++i)
+            EXPECT_EQ(r.pairs->pairs[i], g.pairs->pairs[i]) << "pair " << i;
+    }
+    ASSERT_EQ(r.list.has_value(), g.list.has_value());
+    if (g.list) EXPECT_EQ(*r.list, *g.list);
+    ASSERT_EQ(r.streaks.has_value(), g.streaks.has_value());
+    if (g.streaks) EXPECT_EQ(*r.streaks, *g.streaks);
+    EXPECT_EQ(r.status, g.status);
+}
+
+// Settings that change from frame to frame, the way firmware would write them: thresholds,
+// suppression, the priority queue in place of the matcher and back, search offsets, the color
+// boxes and the color path off for a frame. Every result of every frame equals the golden one.
+TEST(SystemLockstep, SettingsChangingEveryFrame) {
+    const uint64_t seed = helios::tb::seed_from_env(11);
+    HELIOS_SCOPED_SEED_ONLY(seed);
+    const cv::Mat photo = photograph();
+    const cv::Size size(160, 120);
+    RtlDeviceOptions ro;
+    ro.seed = seed;
+    RtlDevice rtl(ro);
+    helios::golden::GoldenDevice golden;
+    hs::Settings s;
+    s.width = size.width;
+    s.height = size.height;
+    for (int k = 0; k < 12; ++k) {
+        switch (k) {
+            case 2: s.harris_threshold = 3; break;
+            case 3: s.harris_nms = false; break;
+            case 4: s.features = hs::FeatureSource::kPriorityQueue; break;
+            case 5: s.pq_min_dist = 30; break;
+            case 6: s.features = hs::FeatureSource::kTemplateMatch; break;  // an empty list
+            case 8: s.search_dx = 3, s.search_dy = -2; break;
+            case 9: s.colors[1].enable = false, s.colors[0].v_lo = 40; break;
+            case 10: s.color_enable = false; break;
+            case 11: s.color_enable = true, s.harris_nms = true, s.harris_threshold = 0; break;
+            default: break;
+        }
+        golden.configure(s);
+        rtl.configure(s);
+        const std::vector<uint16_t> f = scene(photo, k % 5 - 2, (k * 3) % 4 - 1, size);
+        const hs::HardwareFrame g = golden.process(f);
+        const hs::HardwareFrame r = rtl.process(f);
+        expect_same(g, r, static_cast<uint64_t>(k));
+        if (k == 6) {
+            ASSERT_TRUE(r.pairs.has_value());
+            EXPECT_TRUE(r.pairs->pairs.empty()) << "the matcher had no features of frame 5";
+        }
+        if (k == 7) EXPECT_FALSE(r.pairs->pairs.empty());
+    }
+}
+
+// A soft reset in the middle of a frame: the next frames are processed as by hardware fresh
+// from reset, with nothing of the cut frame left (no stale pairs, list, streaks or errors).
+TEST(SystemLockstep, SoftResetInMidFrameThenCorrectFrames) {
+    const cv::Mat photo = photograph();
+    const cv::Size size(160, 120);
+    RtlDevice rtl;
+    hs::Settings s;
+    s.width = size.width;
+    s.height = size.height;
+    rtl.configure(s);
+    rtl.process(scene(photo, 0, 0, size));
+    const std::vector<uint16_t> cut = scene(photo, 1, 0, size);
+    rtl.abort_frame(cut, cut.size() / 2 + 17);
+    EXPECT_EQ(rtl.read_reg(hr::kErrHarris), 0u);
+    EXPECT_EQ(rtl.read_reg(hr::kPairsFrame), 0u) << "the matcher's lists start again";
+
+    helios::golden::GoldenDevice golden;
+    golden.configure(s);
+    for (int k = 0; k < 3; ++k) {
+        const std::vector<uint16_t> f = scene(photo, k, -k, size);
+        const hs::HardwareFrame g = golden.process(f);
+        hs::HardwareFrame r = rtl.process(f);
+        r.index = g.index;  // the device numbers every call; the cut frame took one
+        expect_same(g, r, static_cast<uint64_t>(k));
+    }
+}
+
+// The thesis's frame, 640x480, through the whole top: the camera side takes one pixel per clock
+// with no stall, and the frame's cycles are what the design gives (deterministic, asserted
+// exactly; docs/system.md gives them). Frame 1 adds the template matcher's pairs of frame 0.
+TEST(SystemCycles, FullFrameOnePixelPerClock) {
+    cv::Mat gray = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/aero1_640x480.png",
+                              cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(gray.empty());
+    cv::Mat bgr;
+    cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+    const cv::Size size(640, 480);
+    RtlDevice rtl;
+    helios::golden::GoldenDevice golden;
+    hs::Settings s;  // thesis defaults: 640x480, threshold 0, NMS, the matcher
+    rtl.configure(s);
+    golden.configure(s);
+    std::vector<uint64_t> cycles;
+    for (int k = 0; k < 2; ++k) {
+        const std::vector<uint16_t> f = scene(bgr, 2 * k, k, size);
+        const hs::HardwareFrame g = golden.process(f);
+        const hs::HardwareFrame r = rtl.process(f);
+        expect_same(g, r, static_cast<uint64_t>(k));
+        EXPECT_EQ(rtl.last_stats().camera_cycles, 640u * 480u) << "one pixel per clock";
+        cycles.push_back(rtl.last_stats().cycles);
+        std::printf("frame %d: %llu cycles, %u features, %zu pairs\n", k,
+                    static_cast<unsigned long long>(rtl.last_stats().cycles), r.features,
+                    r.pairs ? r.pairs->pairs.size() : size_t{0});
+    }
+    EXPECT_EQ(rtl.read_reg(hr::kCntCamStall), 0u) << "the camera was never held back";
+    // Frame 0: W*H pixels, Harris's 3W + 3 flush, then 43 cycles of pipeline, interrupt and the
+    // register reads of its results. Frame 1: matching frame 0's 1,736 features into frame 1
+    // takes the frame's arrival and 714,380 cycles more (about 590 cycles a pair, the pair
+    // write-back included); at 30 frames per second a frame period is 3.33 M cycles.
+    EXPECT_EQ(cycles[0], 309'166u);
+    EXPECT_EQ(cycles[1], 1'023'546u);
+}
+
+}  // namespace
