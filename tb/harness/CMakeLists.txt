@@ -1,10 +1,16 @@
 # SPDX-License-Identifier: Apache-2.0
+# The one reader of HELIOS_SEED and the rerun command, on its own so that tests which simulate no
+# RTL (sw/testing) use it without the Verilator runtime.
+add_library(helios_tb_seed STATIC
+    src/env.cpp
+    src/seed.cpp)
+target_include_directories(helios_tb_seed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
 # The co-simulation harness every core's tests use: Sim, AXI4-Stream agents and monitors, the
-# scoreboard, traces, cycle accounting, seeds and the shared test images. It links only the
-# Verilator runtime: each test links the models it drives.
+# Bench base, the scoreboard, traces, cycle accounting and the shared test images. It links only
+# the Verilator runtime: each test links the models it drives.
 add_library(helios_tb STATIC
     src/cycles.cpp
-    src/env.cpp
     src/format.cpp
     src/random.cpp
     src/rerun.cpp
@@ -12,7 +18,7 @@ add_library(helios_tb STATIC
     src/stall.cpp
     src/trace.cpp)
 target_include_directories(helios_tb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(helios_tb PUBLIC helios_verilator_rt helios_formats helios_data opencv_core
+target_link_libraries(helios_tb PUBLIC helios_tb_seed helios_verilator_rt helios_formats helios_data opencv_core
     opencv_imgproc opencv_imgcodecs)
 
 # What a core's gtest executable links: the harness (incl. gtest_support.hpp) plus gtest_main.

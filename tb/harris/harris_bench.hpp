@@ -1,24 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated harris_core: drives frames, predicts both output streams with the
-// golden model, checks them.
+// Test bench around a verilated harris_core: drives frames, predicts both output streams with the golden model, checks them.
 #pragma once
 
 #include <cstdint>
-#include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "helios/golden/harris.hpp"
-#include "helios/tb/agent.hpp"
-#include "helios/tb/axis_sink.hpp"
-#include "helios/tb/axis_source.hpp"
-#include "helios/tb/cycles.hpp"
-#include "helios/tb/scoreboard.hpp"
-#include "helios/tb/sim.hpp"
-#include "helios/tb/stall.hpp"
+#include "helios/tb/bench.hpp"
 
 namespace helios::tb {
 
@@ -49,61 +40,65 @@ struct HarrisSettings {
     golden::HarrisConfig golden() const { return {width, height, threshold, nms}; }
 };
 
-// Presents, on every cycle, the settings of the frame whose first pixel is next to be taken.
-template <class Model>
-class HarrisSettingsAgent : public Agent {
-public:
-    HarrisSettingsAgent(Model& dut, const AxisSource<CData>& src) : dut_(dut), src_(src) {}
-    void add(const HarrisSettings& s) { frames_.push_back(s); }
-    void sample(uint64_t) override {}
-    void drive(uint64_t) override {
-        if (frames_.empty()) return;
-        const size_t k = std::min(src_.user_cycles().size(), frames_.size() - 1);
-        dut_.width_i = static_cast<SData>(frames_[k].width);
-        dut_.height_i = static_cast<SData>(frames_[k].height);
-        dut_.threshold_i = frames_[k].threshold;
-        dut_.nms_en_i = frames_[k].nms ? 1 : 0;
+// The settings ports of a harris_core (a verilated model, or one inside a chain of models).
+template <class Ports>
+void apply_harris_settings(Ports& p, const HarrisSettings& s) {
+    p.width_i = static_cast<SData>(s.width);
+    p.height_i = static_cast<SData>(s.height);
+    p.threshold_i = s.threshold;
+    p.nms_en_i = s.nms ? 1 : 0;
+}
+
+// The feature stream of a frame as docs/harris.md section 2 defines it: the feature words with
+// tuser on the first, then the marker (with tuser when there is no feature).
+inline void expect_harris_features(Scoreboard& sb, const golden::HarrisFrame& g) {
+    for (size_t i = 0; i < g.features.size(); ++i) {
+        const formats::Feature f = formats::harris::unpack(g.features[i]);
+        sb.expect({g.features[i], false, i == 0, static_cast<int>(f.x), static_cast<int>(f.y)});
     }
+    sb.expect({g.eof_marker(), true, g.features.empty(), -1, -1});
+}
 
-private:
-    Model& dut_;
-    const AxisSource<CData>& src_;
-    std::vector<HarrisSettings> frames_;
-};
+inline void expect_harris_strength(Scoreboard& sb, const golden::HarrisFrame& g) {
+    sb.expect_frame(std::vector<uint64_t>(g.strength.begin(), g.strength.end()), g.width,
+                    g.height);
+}
 
+// The harris_core's three streams and its settings; everything else is the Bench base.
 template <class Model>
-class HarrisBench {
+class HarrisBench : public Bench<Model> {
 public:
-    // keep: the sinks also store every beat (for tools that write the RTL's output out).
+    // keep: the sinks also store every beat (for tools that write the RTL's output out). The two
+    // sinks stall independently with the same probabilities.
     explicit HarrisBench(StallConfig stall = {}, uint64_t x_seed = 1, bool keep = false)
-        : sim_(x_seed),
-          src_(HELIOS_AXIS_SLAVE(sim_.dut(), s_axis), stall),
-          feat_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis_feat), stall, keep),
-          strength_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis_strength), other_stream(stall), keep),
-          settings_(sim_.dut(), src_),
-          feat_sb_("features"),
-          strength_sb_("strength") {
-        sim_.dut().err_clear_i = 0;
-        sim_.dut().width_i = 0;
-        sim_.dut().height_i = 0;
-        sim_.dut().threshold_i = 0;
-        sim_.dut().nms_en_i = 0;
-        feat_.on_beat = feat_sb_.checker();
-        strength_.on_beat = strength_sb_.checker();
-        sim_.add(src_);
-        sim_.add(feat_);
-        sim_.add(strength_);
-        sim_.add(settings_);
-        sim_.reset();
+        : HarrisBench(stall, stall, other_stream(stall), x_seed, keep) {}
+
+    // Each stream's own pattern (e.g. an always-ready feature sink beside a stalling strength
+    // sink, as a reference for a chain whose feature consumer is another core).
+    HarrisBench(StallConfig source, StallConfig features, StallConfig strength, uint64_t x_seed,
+                bool keep)
+        : Bench<Model>(x_seed),
+          src_(this->add_input("harris.s_axis", HELIOS_AXIS_SLAVE(this->dut(), s_axis), source)),
+          feat_(this->add_output("harris.m_axis_feat",
+                                 HELIOS_AXIS_MASTER(this->dut(), m_axis_feat), features, keep)),
+          strength_(this->add_output("harris.m_axis_strength",
+                                     HELIOS_AXIS_MASTER(this->dut(), m_axis_strength), strength,
+                                     keep)),
+          settings_(this->template add_frame_settings<HarrisSettings>(
+              src_, [this](const HarrisSettings& s) { apply_harris_settings(this->dut(), s); })) {
+        apply_harris_settings(this->dut(), HarrisSettings{});
+        this->dut().err_clear_i = 0;
+        this->start();
     }
 
-    Sim<Model>& sim() { return sim_; }
-    Model& dut() { return sim_.dut(); }
-    AxisSource<CData>& source() { return src_; }
-    AxisSink<IData>& features() { return feat_; }
-    AxisSink<SData>& strength() { return strength_; }
-    Scoreboard& feature_scoreboard() { return feat_sb_; }
-    Scoreboard& strength_scoreboard() { return strength_sb_; }
+    AxisSource<CData>& source() { return src_.source(); }
+    const AxisMonitor<CData>& input_monitor() const { return src_.monitor(); }
+    AxisSink<IData>& features() { return feat_.sink(); }
+    AxisSink<SData>& strength() { return strength_.sink(); }
+    const AxisMonitor<IData>& feature_monitor() const { return feat_.monitor(); }
+    const AxisMonitor<SData>& strength_monitor() const { return strength_.monitor(); }
+    Scoreboard& feature_scoreboard() { return feat_.scoreboard(); }
+    Scoreboard& strength_scoreboard() { return strength_.scoreboard(); }
 
     // Queues a well-formed frame and what the golden model says the core makes of it.
     // Returns the golden result, so a caller can also write it out.
@@ -115,57 +110,34 @@ public:
         return g;
     }
 
-    // Lower-level pieces for malformed streams: raw beats, and predictions made by the caller.
+    // Lower-level pieces for malformed streams: raw beats (a tuser beat starts a frame, which
+    // takes the next add_settings()), and predictions made by the caller.
     void push_beat(const Beat& b) { src_.push(b); }
     void push_pixels(const cv::Mat& gray8) {
-        std::vector<uint64_t> pixels(gray8.begin<uint8_t>(), gray8.end<uint8_t>());
-        src_.push_frame(pixels, gray8.cols, gray8.rows);
+        src_.push_frame(std::vector<uint64_t>(gray8.begin<uint8_t>(), gray8.end<uint8_t>()),
+                        gray8.cols, gray8.rows);
     }
     void add_settings(const HarrisSettings& s) { settings_.add(s); }
     void expect(const golden::HarrisFrame& g) {
-        for (size_t i = 0; i < g.features.size(); ++i) {
-            const formats::Feature f = formats::harris::unpack(g.features[i]);
-            feat_sb_.expect({g.features[i], false, i == 0, f.x, f.y});
-        }
-        feat_sb_.expect({g.eof_marker(), true, g.features.empty(), -1, -1});
-        std::vector<uint64_t> s(g.strength.begin(), g.strength.end());
-        strength_sb_.expect_frame(s, g.width, g.height);
-    }
-
-    // Clocks until every queued beat is sent and every predicted word has come out (or a
-    // mismatch). False on a hang: nothing may take longer than `max_cycles`.
-    bool run(uint64_t max_cycles) {
-        return sim_.run_until(
-            [this] {
-                return !feat_sb_.ok() || !strength_sb_.ok() ||
-                       (src_.idle() && feat_sb_.done() && strength_sb_.done());
-            },
-            max_cycles);
-    }
-
-    bool passed() const { return feat_sb_.passed() && strength_sb_.passed(); }
-    std::string summary() const {
-        return "features: " + feat_sb_.summary() + "; strength: " + strength_sb_.summary();
+        expect_harris_features(feat_.scoreboard(), g);
+        expect_harris_strength(strength_.scoreboard(), g);
     }
 
     // Input stream against the strength stream (one result per pixel, so latency is the
     // pipeline's) and against the feature stream (whose last word is the marker).
-    FrameCycles strength_cycles() const { return measure_cycles(src_, strength_); }
-    FrameCycles feature_cycles() const { return measure_cycles(src_, feat_); }
+    FrameCycles strength_cycles() const { return Bench<Model>::cycles(src_, strength_); }
+    FrameCycles feature_cycles() const { return Bench<Model>::cycles(src_, feat_); }
 
 private:
     static StallConfig other_stream(StallConfig s) {
-        s.seed ^= 0x9e3779b97f4a7c15ull;  // the two sinks stall independently
+        s.seed ^= 0x9e3779b97f4a7c15ull;
         return s;
     }
 
-    Sim<Model> sim_;
-    AxisSource<CData> src_;
-    AxisSink<IData> feat_;
-    AxisSink<SData> strength_;
-    HarrisSettingsAgent<Model> settings_;
-    Scoreboard feat_sb_;
-    Scoreboard strength_sb_;
+    Input<CData>& src_;
+    Output<IData>& feat_;
+    Output<SData>& strength_;
+    FrameSettings<HarrisSettings>& settings_;
 };
 
 }  // namespace helios::tb

@@ -22,8 +22,6 @@ using helios::tb::Beat;
 using helios::tb::HarrisBench;
 using helios::tb::HarrisSettings;
 using helios::tb::HarrisTiming;
-using helios::tb::make_stall;
-using helios::tb::seed_from_env;
 using helios::tb::StallMode;
 using namespace helios::tb::images;
 
@@ -39,15 +37,13 @@ size_t total_features(const std::vector<helios::golden::HarrisFrame>& frames) {
     return n;
 }
 
-class HarrisStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(HarrisStall);
 
 // The thesis's geometry: eight different frames back to back, with the settings changing
 // from frame to frame, through the 640x480 build.
 TEST_P(HarrisStall, FullSizeFramesBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(1000 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    HarrisBench<Vharris_core> bench(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(1000);
+    HarrisBench<Vharris_core> bench(stall(seed), seed);
 
     const int w = 640, h = 480;
     const cv::Mat aero = load_vector("aero1_640x480.png");
@@ -62,8 +58,7 @@ TEST_P(HarrisStall, FullSizeFramesBitExact) {
     g.push_back(bench.push_frame(aero, {w, h, 2, true}));
 
     ASSERT_TRUE(bench.run(cycle_budget(8ull * w * h))) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.feature_scoreboard());
-    HELIOS_ASSERT_SCOREBOARD(bench.strength_scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     EXPECT_EQ(bench.dut().frame_err_o, 0);
     EXPECT_GT(total_features(g), 1000u);
     EXPECT_EQ(bench.strength().received(), 8ull * w * h);
@@ -72,10 +67,8 @@ TEST_P(HarrisStall, FullSizeFramesBitExact) {
 // Small and odd sizes (widths that are not multiples of 4, the 5x5 minimum, extreme aspect
 // ratios) through the same 640x480 build, set at run time.
 TEST_P(HarrisStall, SmallFramesBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(2000 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    HarrisBench<Vharris_core> bench(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(2000);
+    HarrisBench<Vharris_core> bench(stall(seed), seed);
 
     const cv::Mat crop = load_vector("aero1_crop_61x23.png");
     const std::vector<cv::Size> sizes = {{17, 9},  {5, 5},   {61, 23}, {33, 7},
@@ -93,18 +86,15 @@ TEST_P(HarrisStall, SmallFramesBitExact) {
         beats += 3ull * s.area();
     }
     ASSERT_TRUE(bench.run(cycle_budget(beats + 10000))) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.feature_scoreboard());
-    HELIOS_ASSERT_SCOREBOARD(bench.strength_scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     EXPECT_EQ(bench.dut().frame_err_o, 0);
     EXPECT_GT(total_features(g), 100u);
 }
 
 // A build whose maximum is itself small and odd: the line buffers are 17 deep.
 TEST_P(HarrisStall, ParameterVariant17x9BitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(3000 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    HarrisBench<Vharris_core_17x9> bench(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(3000);
+    HarrisBench<Vharris_core_17x9> bench(stall(seed), seed);
 
     const cv::Mat crop = load_vector("aero1_crop_17x9.png");
     std::vector<helios::golden::HarrisFrame> g;
@@ -118,14 +108,10 @@ TEST_P(HarrisStall, ParameterVariant17x9BitExact) {
     g.push_back(bench.push_frame(checkerboard(17, 9, 2), {17, 9, 0, false}));
     g.push_back(bench.push_frame(flat(17, 9, 255), {17, 9, 0, false}));
     ASSERT_TRUE(bench.run(cycle_budget(50 * 17 * 9))) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.feature_scoreboard());
-    HELIOS_ASSERT_SCOREBOARD(bench.strength_scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     EXPECT_EQ(bench.dut().frame_err_o, 0);
     EXPECT_GT(total_features(g), 50u);
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, HarrisStall, ::testing::ValuesIn(helios::tb::all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
 
 // Cycle counts are deterministic: with neither side stalling, a 640x480 frame takes exactly
 // the pixels, the flush and the pipeline, and frames follow each other with no gap.
@@ -135,7 +121,7 @@ TEST(HarrisCycles, FullFrameNoStallsExact) {
     const cv::Mat aero = load_vector("aero1_640x480.png");
     bench.push_frame(aero, {w, h, 0, false});
     ASSERT_TRUE(bench.run(cycle_budget(w * h))) << bench.summary();
-    ASSERT_TRUE(bench.passed()) << bench.summary();
+    HELIOS_ASSERT_BENCH(bench);
 
     const auto c = bench.strength_cycles();
     EXPECT_EQ(c.latency(), static_cast<int64_t>(HarrisTiming::strength_latency(w)));  // 1940
@@ -153,7 +139,7 @@ TEST(HarrisCycles, BackToBackFramePeriodExact) {
     const cv::Mat crop = load_vector("aero1_crop_61x23.png");
     for (int i = 0; i < 4; ++i) bench.push_frame(crop, {w, h, 0, false});
     ASSERT_TRUE(bench.run(cycle_budget(4 * w * h))) << bench.summary();
-    ASSERT_TRUE(bench.passed()) << bench.summary();
+    HELIOS_ASSERT_BENCH(bench);
     const auto& starts = bench.source().user_cycles();
     ASSERT_EQ(starts.size(), 4u);
     for (size_t i = 1; i < starts.size(); ++i)
@@ -161,6 +147,73 @@ TEST(HarrisCycles, BackToBackFramePeriodExact) {
     const auto c = bench.strength_cycles();
     EXPECT_EQ(c.frame_cycles(),
               3 * HarrisTiming::frame_period(w, h) + HarrisTiming::frame_cycles(w, h));
+}
+
+// docs/harris.md sections 3 and 6 over the range of sizes a build allows, smallest and largest
+// included, frames back to back with the size changing from frame to frame and neither side
+// stalling. For every frame: the strength of (0,0) leaves 3W + 20 cycles after the frame's first
+// pixel, the marker leaves with the frame's last strength value, W*H + 3W + 20 cycles after the
+// first pixel (inclusive), its W*H pixels are taken on consecutive edges (no input bubble), and
+// the next frame's first pixel is taken W*H + 3W + 3 cycles after this frame's. The source never
+// waits but for the flushes.
+template <class Model>
+void expect_timing_over_sizes(const std::vector<cv::Size>& sizes) {
+    HarrisBench<Model> bench;
+    uint64_t beats = 0;
+    for (size_t i = 0; i < sizes.size(); ++i) {
+        const int w = sizes[i].width, h = sizes[i].height;
+        bench.push_frame(noise(w, h, 77 + i), {w, h, 0, (i & 1) != 0});
+        beats += HarrisTiming::frame_period(w, h);
+    }
+    ASSERT_TRUE(bench.run(beats + 1000)) << "hang: " << bench.summary();
+    HELIOS_ASSERT_BENCH(bench);
+    const auto& first_pixel = bench.source().user_cycles();
+    const auto& line_end = bench.source().last_cycles();
+    const auto& strength_first = bench.strength().user_cycles();
+    const auto& strength_line_end = bench.strength().last_cycles();
+    const auto& marker = bench.features().last_cycles();
+    ASSERT_EQ(first_pixel.size(), sizes.size());
+    ASSERT_EQ(strength_first.size(), sizes.size());
+    ASSERT_EQ(marker.size(), sizes.size());
+    size_t lines = 0;
+    uint64_t flushes = 0;
+    for (size_t f = 0; f < sizes.size(); ++f) {
+        const int w = sizes[f].width, h = sizes[f].height;
+        SCOPED_TRACE("frame " + std::to_string(f) + ": " + std::to_string(w) + "x" +
+                     std::to_string(h));
+        lines += static_cast<size_t>(h);
+        ASSERT_LE(lines, line_end.size());
+        EXPECT_EQ(line_end[lines - 1] - first_pixel[f] + 1, static_cast<uint64_t>(w) * h)
+            << "an input bubble inside the frame";
+        EXPECT_EQ(strength_first[f] - first_pixel[f], HarrisTiming::strength_latency(w));
+        EXPECT_EQ(marker[f], strength_line_end[lines - 1]);
+        EXPECT_EQ(marker[f] - first_pixel[f] + 1, HarrisTiming::frame_cycles(w, h));
+        if (f + 1 < sizes.size()) {
+            EXPECT_EQ(first_pixel[f + 1] - first_pixel[f], HarrisTiming::frame_period(w, h));
+            flushes += HarrisTiming::flush(w);
+        }
+    }
+    EXPECT_EQ(bench.input_monitor().bubble_cycles(), 0u);
+    EXPECT_EQ(bench.input_monitor().stall_cycles(), flushes);
+}
+
+TEST(HarrisCycles, LatencyAndPeriodOverSizes640x480Build) {
+    expect_timing_over_sizes<Vharris_core>({{5, 5},
+                                            {640, 480},
+                                            {5, 5},
+                                            {6, 5},
+                                            {640, 5},
+                                            {640, 5},
+                                            {5, 480},
+                                            {61, 23},
+                                            {33, 7},
+                                            {13, 13},
+                                            {5, 5}});
+}
+
+TEST(HarrisCycles, LatencyAndPeriodOverSizes17x9Build) {
+    expect_timing_over_sizes<Vharris_core_17x9>(
+        {{5, 5}, {17, 9}, {17, 9}, {5, 5}, {17, 5}, {5, 9}, {6, 7}, {11, 9}, {5, 5}});
 }
 
 // Two different random power-up states give the same, correct output: the reset covers
@@ -172,8 +225,7 @@ TEST(HarrisReset, RandomInitialStateIrrelevant) {
         HarrisBench<Vharris_core> bench({}, x_seed);
         bench.push_frame(crop, {61, 23, 0, true});
         ASSERT_TRUE(bench.run(cycle_budget(61 * 23))) << bench.summary();
-        HELIOS_EXPECT_SCOREBOARD(bench.feature_scoreboard());
-        HELIOS_EXPECT_SCOREBOARD(bench.strength_scoreboard());
+        HELIOS_EXPECT_BENCH(bench);
     }
 }
 
@@ -196,13 +248,11 @@ std::vector<cv::Mat> frames_from_stream(const std::vector<Beat>& beats, int w, i
     return frames;
 }
 
-class HarrisBadStream : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(HarrisBadStream);
 
 TEST_P(HarrisBadStream, GarbageNeverHangsAndResynchronises) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(4000 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    HarrisBench<Vharris_core_17x9> bench(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(4000);
+    HarrisBench<Vharris_core_17x9> bench(stall(seed), seed);
     const int w = 17, h = 9;
     std::mt19937_64 rng(seed);
 
@@ -225,14 +275,10 @@ TEST_P(HarrisBadStream, GarbageNeverHangsAndResynchronises) {
     }
     ASSERT_TRUE(bench.run(cycle_budget(beats.size() + frames.size() * 300)))
         << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.feature_scoreboard());
-    HELIOS_ASSERT_SCOREBOARD(bench.strength_scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     // Cut frames, misplaced tlast and beats outside a frame were all seen.
     EXPECT_EQ(bench.dut().frame_err_o, 0x7);
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, HarrisBadStream, ::testing::ValuesIn(helios::tb::all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
 
 // Each error bit on its own, and err_clear_i.
 TEST(HarrisErrors, EachFlagAndClear) {
@@ -265,8 +311,7 @@ TEST(HarrisErrors, EachFlagAndClear) {
             bench.expect(helios::golden::harris(f, {w, h, 0, false}));
         }
         ASSERT_TRUE(bench.run(cycle_budget(4 * w * h))) << bench.summary();
-        HELIOS_EXPECT_SCOREBOARD(bench.feature_scoreboard());
-        HELIOS_EXPECT_SCOREBOARD(bench.strength_scoreboard());
+        HELIOS_EXPECT_BENCH(bench);
         EXPECT_EQ(bench.dut().frame_err_o, c.flag);
         bench.dut().err_clear_i = 1;
         bench.sim().tick();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -24,6 +25,10 @@ public:
     // handshake. Only the first violation is kept; later ones are usually its echo.
     bool ok() const { return error_.empty(); }
     const std::string& error() const { return error_; }
+
+    // Called for every handshake, in order, with the cycle it happened at: how a bench checks a
+    // stream between two models that no agent of its own consumes.
+    std::function<void(const Beat&, uint64_t cycle)> on_beat;
 
     uint64_t handshakes() const { return handshakes_; }
     // Edges with tvalid && !tready: the sink side holding the stream back.
@@ -52,6 +57,7 @@ public:
             ++handshakes_;
             bubble_cycles_ += open_bubbles_;
             open_bubbles_ = 0;
+            if (on_beat) on_beat(now, cycle);
         } else if (!valid && handshakes_ > 0) {
             ++open_bubbles_;
         }

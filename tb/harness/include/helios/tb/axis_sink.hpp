@@ -31,6 +31,11 @@ public:
     uint64_t first_cycle() const { return checked(first_cycle_, "first_cycle"); }
     uint64_t last_cycle() const { return checked(last_cycle_, "last_cycle"); }
     const std::vector<uint64_t>& user_cycles() const { return user_cycles_; }
+    const std::vector<uint64_t>& last_cycles() const { return last_cycles_; }
+
+    // While held, tready stays low whatever the stall pattern says: a consumer that has stopped.
+    // The pattern keeps being drawn, so holding does not shift the stalls that follow.
+    void hold(bool on) { held_ = on; }
 
     // Only filled when keep is set; beat_cycles()[i] is the handshake cycle of beats()[i].
     const std::vector<Beat>& beats() const { return beats_; }
@@ -49,6 +54,7 @@ public:
         if (received_ == 0) first_cycle_ = cycle;
         last_cycle_ = cycle;
         if (b.user) user_cycles_.push_back(cycle);
+        if (b.last) last_cycles_.push_back(cycle);
         ++received_;
         if (keep_) {
             beats_.push_back(b);
@@ -61,7 +67,10 @@ public:
 
     // tready does not look at tvalid, which AXI allows and which also exercises a DUT that
     // raises tvalid into a sink that is already stalling.
-    void drive(uint64_t /*cycle*/) override { *sig_.tready = stall_.stall() ? 0 : 1; }
+    void drive(uint64_t /*cycle*/) override {
+        const bool stall = stall_.stall();
+        *sig_.tready = stall || held_ ? 0 : 1;
+    }
 
 private:
     static constexpr uint64_t kStream = 0x53494e4b;  // "SINK"
@@ -75,10 +84,12 @@ private:
     AxisSignals<T> sig_;
     StallGen stall_;
     bool keep_;
+    bool held_ = false;
     uint64_t received_ = 0;
     uint64_t first_cycle_ = 0;
     uint64_t last_cycle_ = 0;
     std::vector<uint64_t> user_cycles_;
+    std::vector<uint64_t> last_cycles_;
     std::vector<Beat> beats_;
     std::vector<uint64_t> beat_cycles_;
 };

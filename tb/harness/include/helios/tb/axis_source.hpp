@@ -51,13 +51,17 @@ public:
     bool idle() const { return queue_.empty(); }
     size_t queued() const { return queue_.size(); }
     uint64_t sent() const { return sent_; }
+    // Beats ever pushed: the index the next push() will have in the stream.
+    uint64_t pushed() const { return sent_ + queue_.size(); }
 
     // Cycles of the first and last handshake; throw std::logic_error before the first one, so a
     // cycle count taken from a run that never started fails loudly instead of reading 0.
     uint64_t first_cycle() const { return checked(first_cycle_, "first_cycle"); }
     uint64_t last_cycle() const { return checked(last_cycle_, "last_cycle"); }
-    // Cycle of every handshake with tuser set, i.e. of every frame start.
+    // Cycle of every handshake with tuser set, i.e. of every frame start, and with tlast set,
+    // i.e. of every line end.
     const std::vector<uint64_t>& user_cycles() const { return user_cycles_; }
+    const std::vector<uint64_t>& last_cycles() const { return last_cycles_; }
 
     void sample(uint64_t cycle) override {
         if (!presenting_ || !*sig_.tvalid || !*sig_.tready) return;
@@ -65,6 +69,7 @@ public:
         if (sent_ == 0) first_cycle_ = cycle;
         last_cycle_ = cycle;
         if (b.user) user_cycles_.push_back(cycle);
+        if (b.last) last_cycles_.push_back(cycle);
         ++sent_;
         queue_.pop_front();
         presenting_ = false;
@@ -124,6 +129,7 @@ private:
     uint64_t first_cycle_ = 0;
     uint64_t last_cycle_ = 0;
     std::vector<uint64_t> user_cycles_;
+    std::vector<uint64_t> last_cycles_;
 };
 
 }  // namespace helios::tb

@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// Seeds and the reproducible random numbers the agents draw from them.
+// Reproducible random numbers for the agents, drawn from a seed (seed.hpp reads it).
 #pragma once
 
 #include <cstdint>
 #include <random>
 
-namespace helios::tb {
+#include "helios/tb/seed.hpp"
 
-// HELIOS_SEED if set, else `fallback`; lets a failing randomized test be rerun exactly.
-uint64_t seed_from_env(uint64_t fallback);
+namespace helios::tb {
 
 // A generator for one named stream of one seed, so that e.g. a source and a sink built from the
 // same StallConfig do not stall in lock-step. std::seed_seq and mt19937_64 are fully specified by
