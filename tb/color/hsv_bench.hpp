@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated rgb565_to_hsv: drives RGB565 frames, checks every HSV word against
-// the golden model.
+// Test bench around a verilated rgb565_to_hsv: drives RGB565 frames, checks every HSV word against the golden model.
 #pragma once
 
 #include <cstdint>
@@ -8,29 +7,20 @@
 
 #include "Vrgb565_to_hsv.h"
 #include "helios/golden/hsv.hpp"
-#include "helios/tb/axis_sink.hpp"
-#include "helios/tb/axis_source.hpp"
-#include "helios/tb/cycles.hpp"
-#include "helios/tb/scoreboard.hpp"
-#include "helios/tb/sim.hpp"
-#include "helios/tb/stall.hpp"
+#include "helios/tb/bench.hpp"
 
 namespace helios::tb::color {
 
-class HsvBench {
+class HsvBench : public Bench<Vrgb565_to_hsv> {
 public:
     // Five register stages (the thesis's count).
     static constexpr int64_t kLatency = 5;
 
     explicit HsvBench(StallConfig stall = {}, uint64_t x_seed = 1)
-        : sim_(x_seed),
-          src_(HELIOS_AXIS_SLAVE(sim_.dut(), s_axis), stall),
-          sink_(sink_signals(sim_.dut()), stall, false),
-          sb_("hsv") {
-        sink_.on_beat = sb_.checker();
-        sim_.add(src_);
-        sim_.add(sink_);
-        sim_.reset();
+        : Bench(x_seed),
+          src_(add_input("hsv.s_axis", HELIOS_AXIS_SLAVE(dut(), s_axis), stall)),
+          out_(add_output("hsv.m_axis", sink_signals(dut()), stall)) {
+        start();
     }
 
     void push(const std::vector<uint16_t>& rgb565, int w, int h) {
@@ -39,18 +29,12 @@ public:
         words.reserve(rgb565.size());
         for (uint16_t p : rgb565)
             words.push_back(helios::formats::color::pack_hsv(golden::rgb565_to_hsv(p)));
-        sb_.expect_frame(words, w, h);
+        out_.scoreboard().expect_frame(words, w, h);
     }
 
-    bool run(uint64_t max_cycles) {
-        return sim_.run_until([this] { return !sb_.ok() || (src_.idle() && sb_.done()); },
-                              max_cycles);
-    }
-
-    Sim<Vrgb565_to_hsv>& sim() { return sim_; }
-    AxisSink<IData>& sink() { return sink_; }
-    Scoreboard& scoreboard() { return sb_; }
-    FrameCycles cycles() const { return measure_cycles(src_, sink_); }
+    AxisSink<IData>& sink() { return out_.sink(); }
+    Scoreboard& scoreboard() { return out_.scoreboard(); }
+    FrameCycles cycles() const { return Bench::cycles(src_, out_); }
 
 private:
     static AxisSignals<IData> sink_signals(Vrgb565_to_hsv& d) {
@@ -59,10 +43,8 @@ private:
         return s;
     }
 
-    Sim<Vrgb565_to_hsv> sim_;
-    AxisSource<SData> src_;
-    AxisSink<IData> sink_;
-    Scoreboard sb_;
+    Input<SData>& src_;
+    Output<IData>& out_;
 };
 
 }  // namespace helios::tb::color

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated 8-color streak_finder: label frames in, record words checked
-// against the golden model.
+// Test bench around a verilated 8-color streak_finder: label frames in, record words checked against the golden model.
 #pragma once
 
 #include <cstdint>
@@ -9,15 +8,17 @@
 #include "Vstreak_finder8.h"
 #include "color_scenes.hpp"
 #include "helios/golden/streak.hpp"
-#include "helios/tb/axis_sink.hpp"
-#include "helios/tb/axis_source.hpp"
-#include "helios/tb/scoreboard.hpp"
-#include "helios/tb/sim.hpp"
-#include "helios/tb/stall.hpp"
+#include "helios/tb/bench.hpp"
 
 namespace helios::tb::color {
 
-class StreakBench {
+// What width_i/height_i present for a frame (not necessarily its real size: bad sizes too).
+struct StreakSizes {
+    int width = 0;
+    int height = 0;
+};
+
+class StreakBench : public Bench<Vstreak_finder8> {
 public:
     static constexpr int kColors = 8;
     static constexpr int kMaxWidth = 640;
@@ -25,81 +26,62 @@ public:
     // Pixel handshake to record handshake: event FIFO write, then the output register.
     static constexpr int64_t kLatency = 2;
 
-    // add_sink=false leaves the sink unclocked (tready low) until attach_sink().
-    StreakBench(StallConfig stall, uint64_t seed, bool add_sink = true)
-        : sim_(seed),
-          src_(HELIOS_AXIS_SLAVE(sim_.dut(), s_axis), stall),
-          sink_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis), stall, true),
-          sb_("streaks"),
+    StreakBench(StallConfig stall, uint64_t seed)
+        : Bench(seed),
+          src_(add_input("streak.s_axis", HELIOS_AXIS_SLAVE(dut(), s_axis), stall)),
+          out_(add_output("streak.m_axis", HELIOS_AXIS_MASTER(dut(), m_axis), stall, true)),
+          sizes_(add_frame_settings<StreakSizes>(src_,
+                                                 [this](const StreakSizes& s) {
+                                                     dut().width_i = static_cast<SData>(s.width);
+                                                     dut().height_i = static_cast<SData>(s.height);
+                                                 })),
           model_(kColors, kMaxWidth, kMaxHeight) {
-        sink_.on_beat = [this](const Beat& b, uint64_t c) {
-            if (check_) sb_.check(b, c);
-        };
         // Inputs come up random (randReset(2)); a clear held high would hide every count.
-        sim_.dut().err_clear_i = 0;
-        sim_.add(src_);
-        if (add_sink) sim_.add(sink_);
-        sim_.reset();
+        dut().err_clear_i = 0;
+        dut().width_i = 0;
+        dut().height_i = 0;
+        start();
     }
 
-    void attach_sink() { sim_.add(sink_); }
     // Lossy runs compare afterwards (streak_check.hpp) instead of word by word.
-    void set_exact(bool on) { check_ = on; }
+    void set_exact(bool on) { out_.set_checked(on); }
+    // A consumer that has stopped: tready low until released.
+    void hold_sink(bool on) { out_.sink().hold(on); }
 
-    // A beat as the source will present it, and the same beat into the golden model.
-    void push_beat(uint8_t label, bool last, bool user, int width, int height) {
+    // A beat as the source will present it, and the same beat into the golden model; a tuser
+    // beat starts a frame whose size ports carry `sizes` (the model sees them on every beat, the
+    // core samples them with that beat).
+    void push_beat(uint8_t label, bool last, bool user, StreakSizes sizes) {
+        if (user) sizes_.add(sizes);
         src_.push(Beat{label, last, user});
         const size_t before = model_.out().size();
-        model_.beat(label, last, user, width, height);
+        model_.beat(label, last, user, sizes.width, sizes.height);
         for (size_t i = before; i < model_.out().size(); ++i) {
             const golden::StreakOut& o = model_.out()[i];
-            sb_.expect({o.data, o.last, o.user});
+            out_.expect({o.data, o.last, o.user});
         }
     }
 
-    // Sets the size ports, queues a whole frame and runs until the source has sent it, so the
-    // next frame may use other sizes (they are sampled with each frame's first pixel).
-    bool frame(const LabelFrame& f, uint64_t max_cycles) {
-        sim_.dut().width_i = static_cast<SData>(f.width);
-        sim_.dut().height_i = static_cast<SData>(f.height);
+    // A whole frame, queued behind whatever is queued already: its size is on the ports from the
+    // moment the previous frame's first pixel has been taken.
+    void push_frame(const LabelFrame& f) { push_frame(f, {f.width, f.height}); }
+    void push_frame(const LabelFrame& f, StreakSizes sizes) {
         for (int y = 0; y < f.height; ++y)
             for (int x = 0; x < f.width; ++x)
                 push_beat(f.labels[static_cast<size_t>(y * f.width + x)], x == f.width - 1,
-                          x == 0 && y == 0, f.width, f.height);
-        return sim_.run_until([this] { return src_.idle(); }, max_cycles);
+                          x == 0 && y == 0, sizes);
     }
 
-    bool drain(uint64_t max_cycles) {
-        return sim_.run_until([this] { return !sb_.ok() || (src_.idle() && sb_.done()); },
-                              max_cycles);
-    }
-    // For lossy runs: until nothing has come out for `quiet` cycles.
-    bool drain_quiet(uint64_t quiet, uint64_t max_cycles) {
-        uint64_t last = sink_.received(), since = 0;
-        return sim_.run_until(
-            [&] {
-                if (sink_.received() != last) {
-                    last = sink_.received();
-                    since = 0;
-                }
-                return src_.idle() && ++since > quiet;
-            },
-            max_cycles);
-    }
-
-    Sim<Vstreak_finder8>& sim() { return sim_; }
-    AxisSource<CData>& source() { return src_; }
-    AxisSink<IData>& sink() { return sink_; }
-    Scoreboard& scoreboard() { return sb_; }
+    AxisSource<CData>& source() { return src_.source(); }
+    AxisSink<IData>& sink() { return out_.sink(); }
+    Scoreboard& scoreboard() { return out_.scoreboard(); }
     const golden::StreakFinderModel& model() const { return model_; }
 
 private:
-    Sim<Vstreak_finder8> sim_;
-    AxisSource<CData> src_;
-    AxisSink<IData> sink_;
-    Scoreboard sb_;
+    Input<CData>& src_;
+    Output<IData>& out_;
+    FrameSettings<StreakSizes>& sizes_;
     golden::StreakFinderModel model_;
-    bool check_ = true;
 };
 
 }  // namespace helios::tb::color

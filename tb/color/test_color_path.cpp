@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -42,23 +44,21 @@ const swc::Component* largest(const std::vector<swc::Component>& comps, int colo
     return best;
 }
 
-class PathStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(PathStall);
 
+// Frames back to back, the bounds changing from frame to frame: each frame's settings are on the
+// ports from the moment the previous frame's first pixel has been taken.
 TEST_P(PathStall, EveryColorPhotographsAndTargetsBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(1100 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    ColorPathBench b(make_stall(mode, seed), seed);
-    ASSERT_TRUE(b.frame(every_color(), thesis_bounds(), 1'000'000));
-    ASSERT_TRUE(b.frame(every_color(), photo_bounds(), 1'000'000));
-    ASSERT_TRUE(
-        b.frame(photograph(HELIOS_VECTORS_DIR, "fruits_160x120.png"), photo_bounds(), 1'000'000));
-    ASSERT_TRUE(
-        b.frame(photograph(HELIOS_VECTORS_DIR, "aero1_640x480.png"), photo_bounds(), 5'000'000));
+    const uint64_t seed = this->seed(1100);
+    ColorPathBench b(stall(seed), seed);
+    b.push_frame(every_color(), thesis_bounds());
+    b.push_frame(every_color(), photo_bounds());
+    b.push_frame(photograph(HELIOS_VECTORS_DIR, "fruits_160x120.png"), photo_bounds());
+    b.push_frame(photograph(HELIOS_VECTORS_DIR, "aero1_640x480.png"), photo_bounds());
     const TwoDotTarget t = two_dot_target(640, 480, seed);
-    ASSERT_TRUE(b.frame(t.frame, thesis_bounds(), 5'000'000));
-    ASSERT_TRUE(b.drain(100000)) << "hang: " << b.scoreboard().summary();
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    b.push_frame(t.frame, thesis_bounds());
+    ASSERT_TRUE(b.run(12'000'000)) << "hang: " << b.summary();
+    HELIOS_ASSERT_BENCH(b);
     const auto& d = b.sim().dut();
     EXPECT_EQ(d.dropped_o, 0u);
     EXPECT_EQ(d.overflow_o, 0);
@@ -93,17 +93,75 @@ TEST_P(PathStall, EveryColorPhotographsAndTargetsBitExact) {
     EXPECT_NEAR(static_cast<double>(red->mass), M_PI * t.radius * t.radius, 2 * M_PI * t.radius);
 }
 
+// Bounds and sizes both change on every frame, back to back, smallest and largest sizes
+// included: settings of random boxes (wrapping hues, empty and disabled colors among them) on
+// crops of a photograph, every color and two-dot targets; every record against the golden chain.
+TEST_P(PathStall, BoundsAndSizesChangeOnBackToBackFrames) {
+    const uint64_t seed = this->seed(1300);
+    ColorPathBench b(stall(seed), seed);
+    std::mt19937_64 rng(seed);
+    const Rgb565Frame fruits = photograph(HELIOS_VECTORS_DIR, "fruits_160x120.png");
+    const Rgb565Frame all = every_color();
+    auto crop = [](const Rgb565Frame& f, int x0, int y0, int w, int h) {
+        Rgb565Frame c{std::vector<uint16_t>(static_cast<size_t>(w) * static_cast<size_t>(h)), w,
+                      h};
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                c.pixels[static_cast<size_t>(y * w + x)] =
+                    f.pixels[static_cast<size_t>((y0 + y) * f.width + x0 + x)];
+        return c;
+    };
+    auto random_bounds = [&rng] {
+        std::vector<HsvBounds> bounds(ColorPathBench::kColors);
+        for (HsvBounds& x : bounds) {
+            x = HsvBounds{static_cast<uint8_t>(rng() % 180),
+                          static_cast<uint8_t>(rng() % 180),
+                          static_cast<uint8_t>(rng() % 128),
+                          static_cast<uint8_t>(128 + rng() % 128),
+                          static_cast<uint8_t>(rng() % 128),
+                          static_cast<uint8_t>(128 + rng() % 128),
+                          (rng() % 6) != 0};
+        }
+        return bounds;
+    };
+    const TwoDotTarget wide = two_dot_target(640, 60, seed);
+    const TwoDotTarget tall = two_dot_target(64, 480, seed + 1);
+    std::vector<std::pair<Rgb565Frame, std::vector<HsvBounds>>> frames = {
+        {crop(fruits, 10, 20, 97, 31), random_bounds()},
+        {crop(fruits, 0, 0, 2, 1), photo_bounds()},
+        {wide.frame, thesis_bounds()},
+        {crop(all, 0, 0, 256, 3), random_bounds()},
+        {tall.frame, thesis_bounds()},
+        {crop(fruits, 50, 7, 33, 7), photo_bounds()},
+        {crop(fruits, 0, 0, 160, 120), random_bounds()},
+        {crop(fruits, 100, 100, 2, 2), random_bounds()},
+        {crop(all, 0, 128, 256, 64), thesis_bounds()},
+        {crop(fruits, 3, 3, 61, 23), photo_bounds()},
+    };
+    uint64_t pixels = 0;
+    for (const auto& [f, bounds] : frames) {
+        b.push_frame(f, bounds);
+        pixels += f.pixels.size();
+    }
+    ASSERT_TRUE(b.run(20 * pixels + 10000)) << "hang: " << b.summary();
+    HELIOS_ASSERT_BENCH(b);
+    const auto& d = b.sim().dut();
+    EXPECT_EQ(d.dropped_o, 0u);
+    EXPECT_EQ(d.frame_err_o, 0);
+    EXPECT_EQ(b.sink().last_cycles().size(), frames.size());
+    EXPECT_GT(b.scoreboard().matched(), 500u);
+}
+
 // The densest two-color mask (1-pixel red/cyan stripes: a record every pixel) with a
 // stalling consumer overflows; the loss must be exact and visible.
 TEST_P(PathStall, StripesOverflowIsCounted) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(1200 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    ColorPathBench b(make_stall(mode, seed), seed);
+    const StallMode mode = this->mode();
+    const uint64_t seed = this->seed(1200);
+    ColorPathBench b(stall(seed), seed);
     b.set_exact(false);
-    for (int i = 0; i < 3; ++i)
-        ASSERT_TRUE(b.frame(red_cyan_stripes(128 + i, 24), thesis_bounds(), 1'000'000));
-    ASSERT_TRUE(b.drain_quiet(50, 1'000'000));
+    for (int i = 0; i < 3; ++i) b.push_frame(red_cyan_stripes(128 + i, 24), thesis_bounds());
+    ASSERT_TRUE(b.run_quiet(50, 1'000'000)) << b.summary();
+    EXPECT_TRUE(b.ok()) << b.summary();
     const auto& d = b.sim().dut();
     EXPECT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
     // Two colors produce at most one record per pixel, which the output carries at one per
@@ -118,17 +176,14 @@ TEST_P(PathStall, StripesOverflowIsCounted) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, PathStall, ::testing::ValuesIn(all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
-
 TEST(PathCycles, EightCyclesPixelToRecordOnePixelPerClock) {
     ColorPathBench b({}, 4);
     // Pixel (0,0) red, the rest grey: one record, ended by pixel 1.
     Rgb565Frame f{std::vector<uint16_t>(64 * 4, 0x8410), 64, 4};
     f.pixels[0] = 0xF800;
-    ASSERT_TRUE(b.frame(f, thesis_bounds(), 10000));
-    ASSERT_TRUE(b.drain(1000));
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    b.push_frame(f, thesis_bounds());
+    ASSERT_TRUE(b.run(10000)) << b.summary();
+    HELIOS_ASSERT_BENCH(b);
     ASSERT_EQ(b.sink().received(), 2u);
     EXPECT_EQ(b.sim().dut().s_axis_tready, 1) << "the path never stalls the camera";
     const uint64_t first_in = b.source().first_cycle();

@@ -3,6 +3,7 @@
 // bounds, all stall modes.
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,11 +13,8 @@
 #include "color_scenes.hpp"
 #include "helios/golden/hsv.hpp"
 #include "helios/golden/hsv_threshold.hpp"
-#include "helios/tb/axis.hpp"
-#include "helios/tb/cycles.hpp"
+#include "helios/tb/bench.hpp"
 #include "helios/tb/gtest_support.hpp"
-#include "helios/tb/scoreboard.hpp"
-#include "helios/tb/sim.hpp"
 
 namespace {
 
@@ -48,19 +46,22 @@ std::vector<HsvBounds> random_bounds(std::mt19937_64& rng) {
     return b;
 }
 
-class ThresholdBench {
+// hsv_threshold's streams and its per-frame bounds; everything else is the Bench base.
+class ThresholdBench : public Bench<Vhsv_threshold8> {
 public:
-    explicit ThresholdBench(StallConfig stall, uint64_t seed)
-        : sim_(seed),
-          src_(source_signals(sim_.dut()), stall),
-          sink_(HELIOS_AXIS_MASTER(sim_.dut(), m_axis), stall, false),
-          sb_("labels") {
-        sink_.on_beat = sb_.checker();
-        sim_.add(src_);
-        sim_.add(sink_);
-        sim_.reset();
+    ThresholdBench(StallConfig stall, uint64_t seed)
+        : Bench(seed),
+          src_(add_input("threshold.s_axis", source_signals(dut()), stall)),
+          out_(add_output("threshold.m_axis", HELIOS_AXIS_MASTER(dut(), m_axis), stall)),
+          bounds_(add_frame_settings<std::vector<HsvBounds>>(
+              src_, [this](const std::vector<HsvBounds>& b) {
+                  apply_bounds(dut(), std::span<const HsvBounds>(b));
+              })) {
+        start();
     }
 
+    // Queues a frame behind whatever is queued already, with its bounds (on the ports from the
+    // moment the previous frame's first pixel has been taken) and the golden labels.
     void push(const std::vector<Hsv>& hsv, int w, int h, const std::vector<HsvBounds>& bounds) {
         std::vector<uint64_t> in, want;
         for (const Hsv& p : hsv) {
@@ -68,13 +69,11 @@ public:
             want.push_back(helios::golden::hsv_label(p, bounds));
         }
         src_.push_frame(in, w, h);
-        sb_.expect_frame(want, w, h);
+        bounds_.add(bounds);
+        out_.scoreboard().expect_frame(want, w, h);
     }
 
-    Sim<Vhsv_threshold8>& sim() { return sim_; }
-    AxisSource<IData>& source() { return src_; }
-    AxisSink<CData>& sink() { return sink_; }
-    Scoreboard& scoreboard() { return sb_; }
+    FrameCycles cycles() const { return Bench::cycles(src_, out_); }
 
 private:
     static AxisSignals<IData> source_signals(Vhsv_threshold8& d) {
@@ -83,24 +82,21 @@ private:
         return s;
     }
 
-    Sim<Vhsv_threshold8> sim_;
-    AxisSource<IData> src_;
-    AxisSink<CData> sink_;
-    Scoreboard sb_;
+    Input<IData>& src_;
+    Output<CData>& out_;
+    FrameSettings<std::vector<HsvBounds>>& bounds_;
 };
 
-class ThresholdStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(ThresholdStall);
 
 TEST_P(ThresholdStall, BitExactAndBoundsSampledPerFrame) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(800 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
+    const uint64_t seed = this->seed(800);
     std::mt19937_64 rng(seed);
-    ThresholdBench b(make_stall(mode, seed), seed);
+    ThresholdBench b(stall(seed), seed);
 
     // Frame 1: every RGB565 color's HSV with the fixed settings. Frame 2: random HSV triples
-    // (values the converter may never produce) with random settings, written while frame 1
-    // is still streaming: frame 1 must not see them.
+    // (values the converter may never produce) with random settings, on the ports from the
+    // moment frame 1's first pixel has been taken: frame 1 must not see them.
     std::vector<Hsv> colors;
     for (uint32_t i = 0; i < 65536; ++i)
         colors.push_back(helios::golden::rgb565_to_hsv(static_cast<uint16_t>(i)));
@@ -111,30 +107,19 @@ TEST_P(ThresholdStall, BitExactAndBoundsSampledPerFrame) {
     const std::vector<HsvBounds> first = fixed_bounds();
     const std::vector<HsvBounds> second = random_bounds(rng);
 
-    apply_bounds(b.sim().dut(), std::span<const HsvBounds>(first));
     b.push(colors, 256, 256, first);
     b.push(triples, 128, 64, second);
-    ASSERT_TRUE(b.sim().run_until([&] { return b.source().sent() >= 100; }, 10000));
-    apply_bounds(b.sim().dut(), std::span<const HsvBounds>(second));
-    ASSERT_TRUE(b.sim().run_until(
-        [&] { return !b.scoreboard().ok() || (b.source().idle() && b.scoreboard().done()); },
-        10 * (65536 + 128 * 64)))
-        << "hang: " << b.scoreboard().summary();
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    ASSERT_TRUE(b.run(10 * (65536 + 128 * 64))) << "hang: " << b.summary();
+    HELIOS_ASSERT_BENCH(b);
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, ThresholdStall, ::testing::ValuesIn(all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
 
 TEST(ThresholdCycles, OneStageOnePixelPerClock) {
     ThresholdBench b({}, 1);
     std::vector<Hsv> px(100 * 10, Hsv{0, 255, 255});
-    apply_bounds(b.sim().dut(), std::span<const HsvBounds>(fixed_bounds()));
     b.push(px, 100, 10, fixed_bounds());
-    ASSERT_TRUE(
-        b.sim().run_until([&] { return b.source().idle() && b.scoreboard().done(); }, 10000));
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
-    const FrameCycles c = measure_cycles(b.source(), b.sink());
+    ASSERT_TRUE(b.run(10000)) << b.summary();
+    HELIOS_ASSERT_BENCH(b);
+    const FrameCycles c = b.cycles();
     EXPECT_EQ(c.latency(), 1);
     EXPECT_EQ(c.frame_cycles(), 1000u + 1);
 }

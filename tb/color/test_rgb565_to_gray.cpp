@@ -23,13 +23,11 @@ std::vector<uint16_t> every_color() {
     return v;
 }
 
-class GrayStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(GrayStall);
 
 TEST_P(GrayStall, EveryColorAndAPhotographBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(500 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    GrayBench b(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(500);
+    GrayBench b(stall(seed), seed);
 
     b.push(every_color(), 256, 256);
     cv::Mat rgb =
@@ -38,19 +36,16 @@ TEST_P(GrayStall, EveryColorAndAPhotographBitExact) {
     cv::cvtColor(rgb, rgb, cv::COLOR_BGR2RGB);
     b.push(helios::golden::rgb888_to_rgb565(rgb), rgb.cols, rgb.rows);
 
-    ASSERT_TRUE(b.run(10 * (65536 + 160 * 120))) << "hang: " << b.scoreboard().summary();
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    ASSERT_TRUE(b.run(10 * (65536 + 160 * 120))) << "hang: " << b.summary();
+    HELIOS_ASSERT_BENCH(b);
     EXPECT_EQ(b.sink().received(), 65536u + 160 * 120);
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, GrayStall, ::testing::ValuesIn(all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
 
 TEST(GrayCycles, OnePixelPerClockExact) {
     GrayBench b({}, 1);
     b.push(every_color(), 256, 256);
     ASSERT_TRUE(b.run(200000));
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    HELIOS_ASSERT_BENCH(b);
     const FrameCycles c = b.cycles();
     EXPECT_EQ(c.latency(), GrayBench::kLatency);
     EXPECT_EQ(c.frame_cycles(), 65536u + GrayBench::kLatency);

@@ -15,13 +15,11 @@ namespace {
 using namespace helios::tb;
 using namespace helios::tb::color;
 
-class HsvStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(HsvStall);
 
 TEST_P(HsvStall, EveryColorAndPhotographsBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(700 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    HsvBench b(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(700);
+    HsvBench b(stall(seed), seed);
     const Rgb565Frame all = every_color();
     const Rgb565Frame fruits = photograph(HELIOS_VECTORS_DIR, "fruits_160x120.png");
     const Rgb565Frame aero = photograph(HELIOS_VECTORS_DIR, "aero3_640x480.png");
@@ -29,20 +27,17 @@ TEST_P(HsvStall, EveryColorAndPhotographsBitExact) {
     b.push(fruits.pixels, fruits.width, fruits.height);
     b.push(aero.pixels, aero.width, aero.height);
     const uint64_t n = all.pixels.size() + fruits.pixels.size() + aero.pixels.size();
-    ASSERT_TRUE(b.run(10 * n)) << "hang: " << b.scoreboard().summary();
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    ASSERT_TRUE(b.run(10 * n)) << "hang: " << b.summary();
+    HELIOS_ASSERT_BENCH(b);
     EXPECT_EQ(b.sink().received(), n);
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, HsvStall, ::testing::ValuesIn(all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
 
 TEST(HsvCycles, FiveStagesOnePixelPerClock) {
     HsvBench b({}, 1);
     const Rgb565Frame all = every_color();
     b.push(all.pixels, all.width, all.height);
     ASSERT_TRUE(b.run(200000));
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    HELIOS_ASSERT_BENCH(b);
     const FrameCycles c = b.cycles();
     EXPECT_EQ(c.latency(), HsvBench::kLatency);
     EXPECT_EQ(c.frame_cycles(), 65536u + HsvBench::kLatency);

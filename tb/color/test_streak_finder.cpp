@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak_finder RTL (8 colors) against the golden model: exact streams, framing errors, and
-// overflow that is never silent.
+// streak_finder RTL (8 colors) against the golden model: exact streams, sizes changing per frame, framing errors, and overflow that is never silent.
 #include <cstdint>
 #include <vector>
 
@@ -16,38 +15,66 @@ namespace {
 using namespace helios::tb;
 using namespace helios::tb::color;
 
-class StreakStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(StreakStall);
 
 // Sparse masks: runs at both row ends, one-pixel runs, overlapping colors, several sizes
 // (the 640x480 maximum, an odd one, the 2x1 minimum); every word must match.
 TEST_P(StreakStall, BlobFramesBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(900 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    StreakBench b(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(900);
+    StreakBench b(stall(seed), seed);
     const std::vector<LabelFrame> frames{
         blob_labels(640, 480, 8, seed), blob_labels(97, 31, 8, seed + 1),
         LabelFrame{{0xff, 0x0f}, 2, 1}, blob_labels(33, 7, 8, seed + 2)};
-    for (const LabelFrame& f : frames)
-        ASSERT_TRUE(b.frame(f, 20 * f.labels.size())) << "source hang";
-    ASSERT_TRUE(b.drain(100000)) << "hang: " << b.scoreboard().summary();
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    uint64_t pixels = 0;
+    for (const LabelFrame& f : frames) {
+        b.push_frame(f);
+        pixels += f.labels.size();
+    }
+    ASSERT_TRUE(b.run(20 * pixels + 100000)) << "hang: " << b.summary();
+    HELIOS_ASSERT_BENCH(b);
     EXPECT_EQ(b.sim().dut().dropped_o, 0u);
     EXPECT_EQ(b.sim().dut().overflow_o, 0);
     EXPECT_EQ(b.sim().dut().frame_err_o, 0);
     EXPECT_GT(b.scoreboard().matched(), 100u);
 }
 
+// Frames back to back whose sizes change every frame, from the 2x1 minimum to the 640-wide and
+// 480-high maxima: each size is on width_i/height_i from the moment the previous frame's first
+// pixel has been taken, so a core that sampled them anywhere but at its frame's first pixel
+// would cut rows in the wrong place and fail the golden stream.
+TEST_P(StreakStall, SizesChangeOnBackToBackFrames) {
+    const uint64_t seed = this->seed(960);
+    StreakBench b(stall(seed), seed);
+    const std::vector<LabelFrame> frames{
+        blob_labels(97, 31, 8, seed),     blob_labels(33, 7, 8, seed + 1),
+        LabelFrame{{0xff, 0x0f}, 2, 1},   blob_labels(640, 3, 8, seed + 2),
+        blob_labels(12, 480, 8, seed + 3), blob_labels(31, 97, 8, seed + 4),
+        blob_labels(2, 1, 8, seed + 5),   blob_labels(97, 31, 8, seed + 6),
+        blob_labels(96, 32, 8, seed + 7)};
+    uint64_t pixels = 0;
+    for (const LabelFrame& f : frames) {
+        b.push_frame(f);
+        pixels += f.labels.size();
+    }
+    ASSERT_TRUE(b.run(20 * pixels + 10000)) << "hang: " << b.summary();
+    HELIOS_ASSERT_BENCH(b);
+    const auto& d = b.sim().dut();
+    EXPECT_EQ(d.dropped_o, 0u);
+    EXPECT_EQ(d.frame_err_o, 0);
+    // Every frame's end of frame came out, in order.
+    EXPECT_EQ(b.sink().last_cycles().size(), frames.size());
+    EXPECT_GT(b.scoreboard().matched(), 200u);
+}
+
 // Dense masks with back-pressure: the FIFO overflows; what arrives must be the golden stream
 // minus whole words, with every loss counted and every end of frame present.
 TEST_P(StreakStall, CheckerboardOverflowIsCounted) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(950 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    StreakBench b(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(950);
+    StreakBench b(stall(seed), seed);
     b.set_exact(false);
-    for (int i = 0; i < 3; ++i) ASSERT_TRUE(b.frame(checker_labels(64 + i, 16, 8), 100000));
-    ASSERT_TRUE(b.drain_quiet(50, 1000000));
+    for (int i = 0; i < 3; ++i) b.push_frame(checker_labels(64 + i, 16, 8));
+    ASSERT_TRUE(b.run_quiet(50, 1000000)) << b.summary();
+    EXPECT_TRUE(b.ok()) << b.summary();
     const auto& d = b.sim().dut();
     EXPECT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
     // 8 colors ending a run every other pixel is 4 words per clock: it must overflow.
@@ -55,17 +82,18 @@ TEST_P(StreakStall, CheckerboardOverflowIsCounted) {
     EXPECT_EQ(d.frame_err_o, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, StreakStall, ::testing::ValuesIn(all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
-
 TEST(StreakOverflow, EndOfFrameSurvivesAStallOfAWholeFrame) {
     // The sink takes nothing until the frame is in: 16 FIFO places, thousands of records.
-    StreakBench b({}, 5, /*add_sink=*/false);
+    StreakBench b({}, 5);
     b.set_exact(false);
-    ASSERT_TRUE(b.frame(checker_labels(64, 32, 8), 10000));
+    b.hold_sink(true);
+    b.push_frame(checker_labels(64, 32, 8));
+    ASSERT_TRUE(b.sim().run_until([&] { return b.source().idle(); }, 10000));
     ASSERT_TRUE(b.sim().run_until([] { return false; }, 100) == false);
-    b.attach_sink();
-    ASSERT_TRUE(b.drain_quiet(50, 10000));
+    EXPECT_EQ(b.sink().received(), 0u);
+    b.hold_sink(false);
+    ASSERT_TRUE(b.run_quiet(50, 10000)) << b.summary();
+    EXPECT_TRUE(b.ok()) << b.summary();
     const auto& d = b.sim().dut();
     EXPECT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
     ASSERT_FALSE(b.sink().beats().empty());
@@ -76,8 +104,8 @@ TEST(StreakOverflow, EndOfFrameSurvivesAStallOfAWholeFrame) {
 TEST(StreakOverflow, ClearThenExactAgain) {
     StreakBench b({}, 6);
     b.set_exact(false);
-    ASSERT_TRUE(b.frame(checker_labels(40, 8, 8), 10000));
-    ASSERT_TRUE(b.drain_quiet(50, 10000));
+    b.push_frame(checker_labels(40, 8, 8));
+    ASSERT_TRUE(b.run_quiet(50, 10000)) << b.summary();
     auto& d = b.sim().dut();
     ASSERT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
     ASSERT_GT(d.dropped_o, 0u);
@@ -89,8 +117,9 @@ TEST(StreakOverflow, ClearThenExactAgain) {
     // A sparse frame afterwards comes out complete.
     const size_t before = b.sink().beats().size();
     const size_t golden_before = b.model().out().size();
-    ASSERT_TRUE(b.frame(blob_labels(200, 50, 8, 6), 100000));
-    ASSERT_TRUE(b.drain_quiet(50, 100000));
+    b.push_frame(blob_labels(200, 50, 8, 6));
+    ASSERT_TRUE(b.run_quiet(50, 100000)) << b.summary();
+    EXPECT_TRUE(b.ok()) << b.summary();
     const std::vector<Beat> got(b.sink().beats().begin() + static_cast<long>(before),
                                 b.sink().beats().end());
     ASSERT_EQ(got.size(), b.model().out().size() - golden_before);
@@ -101,35 +130,32 @@ TEST(StreakOverflow, ClearThenExactAgain) {
     EXPECT_EQ(d.dropped_o, 0u);
 }
 
-class StreakFraming : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(StreakFraming);
 
 // Pixels outside a frame, a misplaced tlast, a frame cut short by the next tuser (with runs
 // open), and a frame with nothing in it: words and error flags as the golden model says.
 TEST_P(StreakFraming, BrokenStreamsFollowTheSpec) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(990 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    StreakBench b(make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(990);
+    StreakBench b(stall(seed), seed);
     auto& d = b.sim().dut();
-    const int w = 10, h = 4;
-    d.width_i = w;
-    d.height_i = h;
-    for (int i = 0; i < 3; ++i) b.push_beat(0x5a, false, false, w, h);  // outside a frame
+    const StreakSizes size{10, 4};
+    const int w = size.width, h = size.height;
+    for (int i = 0; i < 3; ++i) b.push_beat(0x5a, false, false, size);  // outside a frame
     // A frame cut after 2.5 rows, colors 0..2 open at the cut, tlast once in the wrong place.
     for (int i = 0; i < 25; ++i) {
         const int x = i % w;
-        b.push_beat(static_cast<uint8_t>(x >= 3 ? 0x07 : 0x80), x == w - 1 || i == 13, i == 0, w,
-                    h);
+        b.push_beat(static_cast<uint8_t>(x >= 3 ? 0x07 : 0x80), x == w - 1 || i == 13, i == 0,
+                    size);
     }
     // The frame that cut it, complete (runs of three in two colors: sparse enough that no
     // stall pattern overflows), then an empty one.
     for (int i = 0; i < w * h; ++i)
-        b.push_beat(static_cast<uint8_t>(((i / 3) & 1) ? 0x21 : 0x00), i % w == w - 1, i == 0, w,
-                    h);
-    for (int i = 0; i < w * h; ++i) b.push_beat(0, i % w == w - 1, i == 0, w, h);
-    ASSERT_TRUE(b.drain(10000)) << "hang: " << b.scoreboard().summary();
+        b.push_beat(static_cast<uint8_t>(((i / 3) & 1) ? 0x21 : 0x00), i % w == w - 1, i == 0,
+                    size);
+    for (int i = 0; i < w * h; ++i) b.push_beat(0, i % w == w - 1, i == 0, size);
+    ASSERT_TRUE(b.run(10000)) << "hang: " << b.summary();
     EXPECT_EQ(d.dropped_o, 0u);
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    HELIOS_ASSERT_BENCH(b);
     EXPECT_EQ(d.frame_err_o, b.model().frame_err());
     EXPECT_EQ(b.model().frame_err(), 0x7u);
     d.err_clear_i = 1;
@@ -139,19 +165,14 @@ TEST_P(StreakFraming, BrokenStreamsFollowTheSpec) {
     EXPECT_EQ(d.frame_err_o, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, StreakFraming, ::testing::ValuesIn(all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
-
 TEST(StreakFraming, BadSizeUsesTheMaximum) {
     StreakBench b({}, 3);
     LabelFrame f = blob_labels(640, 480, 8, 3);
     auto& d = b.sim().dut();
-    d.width_i = 1;  // below the minimum of 2
-    d.height_i = 480;
-    for (int i = 0; i < 640 * 480; ++i)
-        b.push_beat(f.labels[static_cast<size_t>(i)], i % 640 == 639, i == 0, 1, 480);
-    ASSERT_TRUE(b.drain(2000000)) << b.scoreboard().summary();
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    // A width below the minimum of 2 on the ports.
+    b.push_frame(f, {1, 480});
+    ASSERT_TRUE(b.run(2000000)) << b.summary();
+    HELIOS_ASSERT_BENCH(b);
     EXPECT_EQ(d.frame_err_o, 0x8);
     EXPECT_EQ(b.model().frame_err(), 0x8u);
 }
@@ -161,9 +182,9 @@ TEST(StreakCycles, RecordTwoCyclesAfterItsPixelAndOnePixelPerClock) {
     // One record, ended by the zero at pixel 1; the end of frame after pixel 15.
     LabelFrame f{std::vector<uint8_t>(16, 0), 8, 2};
     f.labels[0] = 1;
-    ASSERT_TRUE(b.frame(f, 1000));
-    ASSERT_TRUE(b.drain(1000));
-    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    b.push_frame(f);
+    ASSERT_TRUE(b.run(1000)) << b.summary();
+    HELIOS_ASSERT_BENCH(b);
     ASSERT_EQ(b.sink().received(), 2u);
     const uint64_t first_in = b.source().first_cycle();
     EXPECT_EQ(b.source().last_cycle() - first_in, 15u) << "one pixel per clock";

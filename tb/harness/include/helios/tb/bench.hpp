@@ -271,19 +271,22 @@ protected:
         return ref;
     }
 
-    // Per-frame settings of a tuser-framed input: frame k of `in` gets the k-th settings added.
+    // Per-frame settings of a tuser-framed input: frame k of `in` gets the k-th settings added,
+    // sampled by the core `delay` edges after the handshake of the frame's first beat.
     template <class Settings, class T>
     FrameSettings<Settings>& add_frame_settings(const Input<T>& in,
-                                          typename FrameSettings<Settings>::Apply apply) {
+                                                typename FrameSettings<Settings>::Apply apply,
+                                                uint64_t delay = 0) {
         return add_frame_settings<Settings>(
-            in.frame_starts(), [&in] { return in.source().sent(); }, std::move(apply));
+            in.frame_starts(), [&in] { return in.source().sent(); }, std::move(apply), delay);
     }
     template <class Settings>
     FrameSettings<Settings>& add_frame_settings(const std::vector<uint64_t>& starts,
-                                          std::function<uint64_t()> taken,
-                                          typename FrameSettings<Settings>::Apply apply) {
-        auto agent =
-            std::make_unique<FrameSettings<Settings>>(starts, std::move(taken), std::move(apply));
+                                                std::function<uint64_t()> taken,
+                                                typename FrameSettings<Settings>::Apply apply,
+                                                uint64_t delay = 0) {
+        auto agent = std::make_unique<FrameSettings<Settings>>(starts, std::move(taken),
+                                                               std::move(apply), delay);
         FrameSettings<Settings>& ref = *agent;
         add_agent(ref);
         owned_.push_back(std::move(agent));
