@@ -18,6 +18,7 @@
 #include "Vtm_core_p2.h"
 #include "Vtm_core_p8.h"
 #include "harris_bench.hpp"
+#include "helios/formats/harris.hpp"
 #include "helios/golden/tm.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/test_images.hpp"
@@ -31,10 +32,7 @@ using helios::golden::TmFeature;
 using helios::golden::TmFrame;
 using helios::tb::Beat;
 using helios::tb::FeatureRelease;
-using helios::tb::make_stall;
-using helios::tb::seed_from_env;
 using helios::tb::StallConfig;
-using helios::tb::StallMode;
 using helios::tb::TmBench;
 
 using helios::tb::images::noise;
@@ -65,9 +63,10 @@ std::vector<Beat> harris_rtl_features(const cv::Mat& img, uint16_t threshold) {
 std::vector<TmFeature> positions(const std::vector<Beat>& beats) {
     std::vector<TmFeature> f;
     for (const Beat& b : beats)
-        if (!b.last)
-            f.push_back(
-                {static_cast<int>((b.data >> 9) & 0x3FF), static_cast<int>(b.data & 0x1FF)});
+        if (!b.last) {
+            const helios::formats::Feature w = helios::formats::harris::unpack(b.data);
+            f.push_back({static_cast<int>(w.x), static_cast<int>(w.y)});
+        }
     return f;
 }
 
@@ -104,15 +103,13 @@ void expect_clean(TmBench<Model>& bench) {
     EXPECT_EQ(bench.dut().err_o, 0);
 }
 
-class TmStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(TmStall);
 
 // 640x480 photographs with known motion (translation, rotation, scale), features from the
 // Harris RTL, default build (P = 4, SRAM latency 3).
 TEST_P(TmStall, FullSizeHarrisRtlBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(100 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    TmBench<Vtm_core> bench(make_stall(mode, seed), seed, 3);
+    const uint64_t seed = this->seed(100);
+    TmBench<Vtm_core> bench(stall(seed), seed, 3);
 
     const cv::Mat a = load("aero1_640x480.png");
     const cv::Mat b = moved(a, 1.5, 1.0, 4, -3);
@@ -128,7 +125,7 @@ TEST_P(TmStall, FullSizeHarrisRtlBitExact) {
     for (const auto& f : g) bench.expect(f);
 
     ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     expect_clean(bench);
     EXPECT_GT(total_pairs(g), 300u);
     EXPECT_EQ(bench.dut().done_pairs_o, g.back().pairs.size());
@@ -137,10 +134,8 @@ TEST_P(TmStall, FullSizeHarrisRtlBitExact) {
 // Small images (smaller than the search area, odd widths, a size change inside a pair),
 // synthetic feature lists on every border and in dense clusters, and search offsets.
 TEST_P(TmStall, SmallImagesSyntheticBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(200 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    TmBench<Vtm_core> bench(make_stall(mode, seed), seed, 3);
+    const uint64_t seed = this->seed(200);
+    TmBench<Vtm_core> bench(stall(seed), seed, 3);
 
     const cv::Mat crop = load("aero1_crop_61x23.png");
     const cv::Mat fruits = load("fruits_160x120.png");
@@ -168,23 +163,18 @@ TEST_P(TmStall, SmallImagesSyntheticBitExact) {
     for (const auto& f : g) bench.expect(f);
 
     ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     expect_clean(bench);
     EXPECT_GT(total_pairs(g), 150u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, TmStall, ::testing::ValuesIn(helios::tb::all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
-
 // The small build: one PE, SRAM latency 1, a 16-entry feature FIFO (so at most one frame's
 // 15 features in flight), at 640x480 and small sizes.
-class TmP1Stall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(TmP1Stall);
 
 TEST_P(TmP1Stall, OnePeLatencyOneBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(300 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    TmBench<Vtm_core_p1> bench(make_stall(mode, seed), seed, 1, FeatureRelease::OneFrameAtATime);
+    const uint64_t seed = this->seed(300);
+    TmBench<Vtm_core_p1> bench(stall(seed), seed, 1, FeatureRelease::OneFrameAtATime);
 
     const cv::Mat a = load("aero1_640x480.png");
     const cv::Mat b = moved(a, 0.5, 1.01, -9, 4);
@@ -208,13 +198,10 @@ TEST_P(TmP1Stall, OnePeLatencyOneBitExact) {
     for (const auto& fr : g) bench.expect(fr);
 
     ASSERT_TRUE(bench.run(10'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     expect_clean(bench);
     EXPECT_GT(total_pairs(g), 25u);
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, TmP1Stall, ::testing::ValuesIn(helios::tb::all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
 
 // More features than the FIFO holds: 15 of 40 get in (one entry is kept for the marker), the
 // other 25 are counted, the frame still ends, and the next frame is matched normally.
@@ -237,7 +224,7 @@ TEST(TmRobust, FifoOverflowCountedFrameSurvives) {
     EXPECT_EQ(bench.dut().overflow_count_o, 25);
     bench.push_image(b);
     ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
     EXPECT_EQ(bench.dut().overflow_count_o, 25);
     EXPECT_EQ(bench.dut().err_o, 0);
@@ -258,7 +245,7 @@ TEST(TmRobust, BadPixelStreamFlaggedNoHang) {
     bench.push_features(f);
     bench.expect(tm_match(a, b, f));
     ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
     EXPECT_EQ(bench.dut().err_o, 0b0110);
     bench.dut().err_clear_i = 1;
