@@ -5,8 +5,10 @@
 // docs/pq.md is the specification. Candidates from the Harris core are applied to the queue
 // one per clock; at the end of a frame (its marker, or a tuser in mid-frame) the queue is
 // copied into the readout buffer and cleared in the same clock, so the next frame's first
-// candidate finds an empty queue one clock later and nothing of it is lost. s_axis_tready
-// depends on registers only; it drops only while a marker waits for the readout buffer.
+// candidate finds an empty queue one clock later and nothing of it is lost. The readout hands
+// its list on at one word per clock into an output FIFO that holds two lists, so a sink that
+// takes each list within two frames never holds the input back. s_axis_tready depends on
+// registers only; it drops only while a frame end waits for the readout buffer (section 7).
 module pq_core #(
   parameter integer N   = 20, // features kept per frame, 1..64
   parameter integer S_W = 13, // strength bits of a word, 1..32
@@ -38,6 +40,10 @@ module pq_core #(
   localparam integer W      = S_W + X_W + Y_W;
   localparam integer DIST_W = ((X_W > Y_W) ? X_W : Y_W) + 1;
   localparam integer C_W    = $clog2(N + 1);
+  // Output FIFO: at least 2N + 1 words, a list and its marker waiting for the sink plus all
+  // but the marker of the next list, so the readout can hand the next list over at full rate
+  // while the previous one waits (docs/pq.md section 7).
+  localparam integer OUT_LOG2 = ($clog2(2 * N + 1) < 2) ? 2 : $clog2(2 * N + 1);
 
   generate
     if (N < 1 || N > 64) begin : gen_bad_n
@@ -158,6 +164,12 @@ module pq_core #(
     .slot_data_o (slot_data)
   );
 
+  wire [W-1:0] rd_tdata;
+  wire         rd_tvalid;
+  wire         rd_tready;
+  wire         rd_tlast;
+  wire         rd_tuser;
+
   pq_readout #(
     .N  (N),
     .W  (W),
@@ -169,13 +181,43 @@ module pq_core #(
     .slot_valid_i (slot_valid),
     .slot_data_i  (slot_data),
     .busy_o       (rd_busy),
-    .m_axis_tdata (m_axis_tdata),
-    .m_axis_tvalid(m_axis_tvalid),
-    .m_axis_tready(m_axis_tready),
-    .m_axis_tlast (m_axis_tlast),
-    .m_axis_tuser (m_axis_tuser)
+    .m_axis_tdata (rd_tdata),
+    .m_axis_tvalid(rd_tvalid),
+    .m_axis_tready(rd_tready),
+    .m_axis_tlast (rd_tlast),
+    .m_axis_tuser (rd_tuser)
   );
 
+  // Output side: while the FIFO is empty the readout's output register drives m_axis itself
+  // (the latency stays that of the register); a word the sink does not take at once goes into
+  // the FIFO, which then feeds m_axis in order. The readout may hand a word on whenever the FIFO
+  // is not full, a registered condition: nothing upstream depends on m_axis_tready.
+  wire [W+1:0] out_head;
+  wire         out_empty;
+  wire         out_full;
+  wire         out_wr = rd_tvalid && !out_full && !(out_empty && m_axis_tready);
+  wire         out_rd = !out_empty && m_axis_tready;
+
+  sync_fifo #(
+    .DATA_W    (W + 2),
+    .DEPTH_LOG2(OUT_LOG2)
+  ) u_out_fifo (
+    .clk      (clk),
+    .rst      (rst),
+    .wr_en_i  (out_wr),
+    .wr_data_i({rd_tuser, rd_tlast, rd_tdata}),
+    .rd_en_i  (out_rd),
+    .rd_data_o(out_head),
+    .empty_o  (out_empty),
+    .full_o   (out_full),
+    .level_o  ()
+  );
+
+  assign rd_tready     = !out_full;
+  assign m_axis_tvalid = out_empty ? rd_tvalid : 1'b1;
+  assign m_axis_tdata  = out_empty ? rd_tdata : out_head[W-1:0];
+  assign m_axis_tlast  = out_empty ? rd_tlast : out_head[W];
+  assign m_axis_tuser  = out_empty ? rd_tuser : out_head[W+1];
   assign s_axis_tready = in_ready;
   assign frame_err_o   = err_q;
 

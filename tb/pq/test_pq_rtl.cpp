@@ -20,12 +20,9 @@
 namespace {
 
 namespace hg = helios::golden;
-using helios::tb::make_stall;
 using helios::tb::PqBench;
 using helios::tb::PqCase;
 using helios::tb::PqTiming;
-using helios::tb::seed_from_env;
-using helios::tb::StallMode;
 using List = std::vector<helios::formats::Feature>;
 
 const hg::PqConfig kCfg{};              // Vpq_core: N = 20 on the Harris word
@@ -56,15 +53,23 @@ size_t total_entries(const hg::PqStreamResult& r) {
     return n;
 }
 
-class PqStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(PqStall);
+
+// docs/pq.md section 7's statement of when s_axis_tready is low, edge by edge, and the input
+// monitor's stall count (the low edges at which the source presented a word) with it.
+template <class B>
+void expect_ready_as_stated(B& bench) {
+    EXPECT_EQ(bench.ready_mismatch(), "");
+    EXPECT_EQ(bench.input_monitor().stall_cycles(), bench.ready_stalls());
+    std::cout << "[ ready ] s_axis_tready low at " << bench.observed_ready_low().size()
+              << " edges, " << bench.input_monitor().stall_cycles() << " of them stalls\n";
+}
 
 // The edge cases, back to back (so the short frames arrive during the previous
 // readout), through the N = 20 build.
 TEST_P(PqStall, EdgeCasesBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(100 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    Bench bench(kCfg, make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(100);
+    Bench bench(kCfg, stall(seed), seed);
     const auto cases = helios::tb::pq_edge_cases(kCfg, seed);
     const size_t words = push_cases(bench, cases);
     const hg::PqStreamResult& g = bench.expected();
@@ -74,6 +79,7 @@ TEST_P(PqStall, EdgeCasesBitExact) {
     EXPECT_TRUE(bench.quiet_after(50));
     EXPECT_EQ(bench.dut().frame_err_o, 0);
     EXPECT_EQ(g.errors, 0);
+    expect_ready_as_stated(bench);
     // The cases are what they claim to be (checked on the golden lists).
     for (size_t i = 0; i < cases.size(); ++i) {
         SCOPED_TRACE(cases[i].name);
@@ -96,14 +102,13 @@ TEST_P(PqStall, EdgeCasesBitExact) {
 // The same cases through the small build: N = 4, 16-bit words, 6-bit x, 5-bit y, 5-bit
 // strengths (the maximum distance is 127, beyond the largest possible 63 + 31).
 TEST_P(PqStall, EdgeCasesN4BitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(200 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    BenchN4 bench(kCfgN4, make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(200);
+    BenchN4 bench(kCfgN4, stall(seed), seed);
     const size_t words = push_cases(bench, helios::tb::pq_edge_cases(kCfgN4, seed));
     ASSERT_TRUE(bench.run(cycle_budget(words))) << "hang: " << bench.summary();
     EXPECT_TRUE(bench.passed()) << bench.summary();
     EXPECT_EQ(bench.dut().frame_err_o, 0);
+    expect_ready_as_stated(bench);
 }
 
 // Seeded random frames: sizes 0..4N, clustered positions, small strengths (ties), a random D
@@ -131,21 +136,18 @@ void random_frames(B& bench, const hg::PqConfig& cfg, uint64_t seed, int frames)
     EXPECT_TRUE(bench.passed()) << bench.summary();
     EXPECT_EQ(bench.dut().frame_err_o, 0);
     EXPECT_GT(total_entries(g), static_cast<size_t>(frames));
+    expect_ready_as_stated(bench);
 }
 
 TEST_P(PqStall, RandomFramesBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(300 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    Bench bench(kCfg, make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(300);
+    Bench bench(kCfg, stall(seed), seed);
     random_frames(bench, kCfg, seed, 300);
 }
 
 TEST_P(PqStall, RandomFramesN4BitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(400 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    BenchN4 bench(kCfgN4, make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(400);
+    BenchN4 bench(kCfgN4, stall(seed), seed);
     random_frames(bench, kCfgN4, seed, 600);
 }
 
@@ -153,10 +155,8 @@ TEST_P(PqStall, RandomFramesN4BitExact) {
 // tuser, random sideband. The core never hangs, its lists match the golden stream model, and
 // its error flags are the model's.
 TEST_P(PqStall, BadStreamNeverHangsAndMatchesGolden) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(500 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    Bench bench(kCfg, make_stall(mode, seed), seed);
+    const uint64_t seed = this->seed(500);
+    Bench bench(kCfg, stall(seed), seed);
     std::mt19937_64 rng(seed);
     std::vector<hg::PqWord> words;
     for (int i = 0; i < 4000; ++i) {
@@ -186,12 +186,10 @@ TEST_P(PqStall, BadStreamNeverHangsAndMatchesGolden) {
     ASSERT_TRUE(bench.run(cycle_budget(words.size()))) << "hang: " << bench.summary();
     EXPECT_TRUE(bench.passed()) << bench.summary();
     EXPECT_EQ(bench.dut().frame_err_o, g.errors);
+    expect_ready_as_stated(bench);
     // The clean frame's list came out last, as a well-formed frame.
     EXPECT_EQ(g.lists.back(), (List{{6, 2, 1}, {4, 30, 20}}));
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, PqStall, ::testing::ValuesIn(helios::tb::all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
 
 // docs/pq.md 3.1, written out by hand rather than taken from the golden model.
 TEST(PqByHand, ChainedCaseLosesTheFirstFeature) {
@@ -264,10 +262,55 @@ TEST(PqCycles, NextFrameDuringReadout) {
         bench.push_frame(spread(30), 10);
         ASSERT_TRUE(bench.run(5000)) << bench.summary();
         EXPECT_TRUE(bench.passed()) << bench.summary();
+        // Section 7's formula: a frame of w words waits min_frame_words(k) - w clocks.
+        EXPECT_EQ(bench.input_monitor().stall_cycles(),
+                  PqTiming::min_frame_words(k) - (k + 1 + extra));
         EXPECT_EQ(bench.input_monitor().stall_cycles(), extra == 0 ? 1u : 0u);
-        EXPECT_EQ(PqTiming::min_frame_words(k), k + 2);
         // The second frame's candidates were taken back to back during the first readout.
         EXPECT_EQ(bench.input_monitor().bubble_cycles(), 0u);
+    }
+}
+
+// The fewest input words after a marker for which the next marker executes at once, measured on
+// the RTL: a list of k entries (far-apart candidates, D = 0), then a frame of w words (w - 1
+// candidates and its marker) straight behind it, for every w from 1 up, then a frame long
+// enough never to wait itself. The marker of the w-word frame is taken into the input register;
+// while it waits there for the readout, s_axis_tready is low and the next frame's first word is
+// held back: the only stalls of the run. The smallest w without one is section 7's
+// min_frame_words(k), and a shorter frame holds the next word back exactly the difference.
+template <class B>
+uint64_t measured_min_frame_words(const hg::PqConfig& cfg, size_t k) {
+    const uint32_t xm = (1u << cfg.x_bits) - 1, ym = (1u << cfg.y_bits) - 1;
+    List first;
+    for (size_t i = 0; i < k; ++i)
+        first.push_back({1 + static_cast<uint32_t>(i % 3), static_cast<uint32_t>((7 * i) % xm),
+                         static_cast<uint32_t>((3 * i) % ym)});
+    const List after(static_cast<size_t>(cfg.n) + 2, {1, 0, 0});
+    for (uint64_t w = 1; w <= k + 4; ++w) {
+        B bench(cfg);
+        bench.push_frame(first, 0);
+        bench.push_frame(List(w - 1, {1, 0, 0}), 0);
+        bench.push_frame(after, 0);
+        EXPECT_TRUE(bench.run(1000)) << bench.summary();
+        EXPECT_TRUE(bench.passed()) << bench.summary();
+        EXPECT_EQ(bench.expected().lists.at(0).size(), k);
+        EXPECT_EQ(bench.ready_mismatch(), "");
+        const uint64_t stalls = bench.input_monitor().stall_cycles();
+        if (stalls == 0) return w;
+        EXPECT_EQ(stalls, PqTiming::min_frame_words(k) - w) << "k = " << k << ", w = " << w;
+    }
+    ADD_FAILURE() << "every frame up to k + 4 words stalled, k = " << k;
+    return 0;
+}
+
+TEST(PqCycles, MinFrameWordsMeasured) {
+    for (size_t k : {0u, 1u, 2u, 7u, 19u, 20u}) {
+        SCOPED_TRACE("N = 20, previous list of " + std::to_string(k));
+        EXPECT_EQ(measured_min_frame_words<Bench>(kCfg, k), PqTiming::min_frame_words(k));
+    }
+    for (size_t k : {0u, 3u, 4u}) {
+        SCOPED_TRACE("N = 4, previous list of " + std::to_string(k));
+        EXPECT_EQ(measured_min_frame_words<BenchN4>(kCfgN4, k), PqTiming::min_frame_words(k));
     }
 }
 

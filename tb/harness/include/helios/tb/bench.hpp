@@ -40,9 +40,16 @@ template <class T>
 class Input final : public BenchStream {
 public:
     Input(std::string name, AxisSignals<T> sig, StallConfig stall)
-        : name_(std::move(name)), source_(sig, stall), monitor_(sig, name_) {}
+        : name_(std::move(name)), source_(sig, stall), monitor_(sig, name_) {
+        monitor_.on_beat = [this](const Beat& b, uint64_t cycle) {
+            if (on_beat) on_beat(b, cycle);
+        };
+    }
     Input(const Input&) = delete;
     Input& operator=(const Input&) = delete;
+
+    // Called for every handshake with the cycle it happened at: a bench's own bookkeeping.
+    std::function<void(const Beat&, uint64_t cycle)> on_beat;
 
     // Through these, the stream's frame starts (tuser beats) are recorded for FrameSettings.
     void push(const Beat& b) {
