@@ -36,6 +36,11 @@ public:
     // While held, tready stays low whatever the stall pattern says: a consumer that has stopped.
     // The pattern keeps being drawn, so holding does not shift the stalls that follow.
     void hold(bool on) { held_ = on; }
+    // The same for the cycles [from, to): a consumer that stops for a known window.
+    void hold_between(uint64_t from, uint64_t to) {
+        hold_from_ = from;
+        hold_to_ = to;
+    }
 
     // Only filled when keep is set; beat_cycles()[i] is the handshake cycle of beats()[i].
     const std::vector<Beat>& beats() const { return beats_; }
@@ -67,9 +72,10 @@ public:
 
     // tready does not look at tvalid, which AXI allows and which also exercises a DUT that
     // raises tvalid into a sink that is already stalling.
-    void drive(uint64_t /*cycle*/) override {
+    void drive(uint64_t cycle) override {
         const bool stall = stall_.stall();
-        *sig_.tready = stall || held_ ? 0 : 1;
+        const bool held = held_ || (cycle >= hold_from_ && cycle < hold_to_);
+        *sig_.tready = stall || held ? 0 : 1;
     }
 
 private:
@@ -85,6 +91,8 @@ private:
     StallGen stall_;
     bool keep_;
     bool held_ = false;
+    uint64_t hold_from_ = 0;
+    uint64_t hold_to_ = 0;
     uint64_t received_ = 0;
     uint64_t first_cycle_ = 0;
     uint64_t last_cycle_ = 0;
