@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -15,7 +16,9 @@
 #include "Vaxis_fifo.h"
 #include "gtkwave/fstapi.h"
 #include "helios/tb/axis.hpp"
+#include "helios/tb/bench.hpp"
 #include "helios/tb/cycles.hpp"
+#include "helios/tb/frame_settings.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/scoreboard.hpp"
 #include "helios/tb/sim.hpp"
@@ -226,6 +229,32 @@ TEST(Seed, FromEnv) {
     }
 }
 
+// The one reader is what the software's tests use too (helios_sw_test::seed forwards to it):
+// HELIOS_SEED or the default, printed with the command that reruns exactly this test.
+TEST(Seed, TestSeedPrintsTheRerunCommand) {
+    {
+        EnvGuard g("HELIOS_SEED", std::nullopt);
+        ::testing::internal::CaptureStdout();
+        EXPECT_EQ(gtest::test_seed(77), 77u);
+        const std::string out = ::testing::internal::GetCapturedStdout();
+        EXPECT_NE(out.find("[  SEED    ] seed=77; rerun from the build directory: HELIOS_SEED=77 "
+                           "ctest -R '^Seed.TestSeedPrintsTheRerunCommand( |$)'"),
+                  std::string::npos)
+            << out;
+    }
+    {
+        EnvGuard g("HELIOS_SEED", "0x20");
+        ::testing::internal::CaptureStdout();
+        EXPECT_EQ(gtest::test_seed(77), 32u);
+        EXPECT_NE(::testing::internal::GetCapturedStdout().find("HELIOS_SEED=32 "),
+                  std::string::npos);
+    }
+    {
+        EnvGuard g("HELIOS_SEED", "7 ");
+        EXPECT_THROW(gtest::test_seed(77), std::invalid_argument);
+    }
+}
+
 TEST(Seed, RerunHintNamesSeedModeAndTest) {
     const std::string h = rerun_hint(31, StallMode::Both, "Suite.Name");
     EXPECT_NE(h.find("stall=Both"), std::string::npos) << h;
@@ -236,7 +265,7 @@ TEST(Seed, RerunHintNamesSeedModeAndTest) {
 // ---------------------------------------------------------------------------------------------
 // Data integrity through the FIFO in every stall mode
 
-class FifoTraffic : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(FifoTraffic);
 
 void run_traffic(StallMode mode, uint64_t seed) {
     HELIOS_SCOPED_SEED(seed, mode);
@@ -294,9 +323,6 @@ TEST_P(FifoTraffic, ScoreboardAndProtocol) {
         if (HasFailure()) return;
     }
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, FifoTraffic, ::testing::ValuesIn(all_stall_modes()),
-                         gtest::StallModeName{});
 
 // ---------------------------------------------------------------------------------------------
 // Exact cycle accounting
@@ -733,6 +759,184 @@ TEST(AxisSource, PortWidthAndFrameSizeAreEnforced) {
     EXPECT_THROW(src.push_frame({1, 2, 3}, 2, 2), std::invalid_argument);
     EXPECT_THROW(src.push_frame({1, 2, 0x1000, 4}, 2, 2), std::invalid_argument);
     EXPECT_EQ(src.queued(), 1u) << "a rejected frame must not be half queued";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The per-frame settings agent
+
+// A stream whose frames start at beats 0, 3 and 4, driven cycle by cycle as Sim would: a beat
+// taken at edge c shows in `taken` at drive(c + 1).
+struct SettingsRig {
+    std::vector<uint64_t> starts{0, 3, 4};
+    uint64_t taken = 0;
+    int shown = -1;
+    FrameSettings<int> agent{starts, [this] { return taken; }, [this](const int& v) { shown = v; }};
+    explicit SettingsRig(uint64_t delay = 0)
+        : agent(starts, [this] { return taken; }, [this](const int& v) { shown = v; }, delay) {
+        agent.add(10);
+        agent.add(20);
+        agent.add(30);
+    }
+    // The settings on the ports for edge `cycle`, when `beats` beats have been taken before it.
+    int at(uint64_t cycle, uint64_t beats) {
+        taken = beats;
+        agent.drive(cycle);
+        return shown;
+    }
+};
+
+TEST(FrameSettings, NextFramesSettingsFromTheEdgeAfterItsFirstBeat) {
+    SettingsRig r;
+    EXPECT_EQ(r.at(0, 0), 10);  // frame 0's first beat is next
+    EXPECT_EQ(r.at(1, 1), 20);  // taken at edge 0: frame 1's settings, two beats early
+    EXPECT_EQ(r.at(2, 1), 20);  // a stalled beat changes nothing
+    EXPECT_EQ(r.at(3, 3), 20);  // frame 1's first beat is next
+    EXPECT_EQ(r.at(4, 4), 30);  // and frame 2's right after it
+    EXPECT_EQ(r.at(5, 5), 30);  // after the last frame start, the last settings stay
+}
+
+TEST(FrameSettings, DelayHoldsAFrameUntilItsSamplingEdge) {
+    SettingsRig r(2);  // sampled two edges after the first beat's handshake
+    EXPECT_EQ(r.at(0, 0), 10);
+    EXPECT_EQ(r.at(1, 1), 10);  // beat 0 taken at edge 0, sampled at edge 2
+    EXPECT_EQ(r.at(2, 2), 10);
+    EXPECT_EQ(r.at(3, 3), 20);
+    EXPECT_EQ(r.at(4, 4), 20);  // frame 1 taken at edge 3, sampled at 5
+    EXPECT_EQ(r.at(5, 5), 20);
+    EXPECT_EQ(r.at(6, 5), 30);  // frame 2 taken at edge 4, sampled at 6
+    EXPECT_EQ(r.at(7, 5), 30);
+}
+
+TEST(FrameSettings, JunkWhereNoFrameIsDue) {
+    SettingsRig r;
+    int draws = 0;
+    r.agent.junk_between(
+        [&draws](std::mt19937_64&) {
+            ++draws;
+            return -1;
+        },
+        make_rng(1, 2));
+    EXPECT_EQ(r.at(0, 0), 10);
+    EXPECT_EQ(r.at(1, 1), -1);
+    EXPECT_EQ(r.at(2, 2), -1);
+    EXPECT_EQ(r.at(3, 3), 20);
+    EXPECT_EQ(r.at(4, 4), 30);
+    EXPECT_EQ(r.at(5, 5), -1);
+    EXPECT_EQ(draws, 3);
+    SettingsRig d(1);
+    d.agent.junk_between([](std::mt19937_64&) { return -1; }, make_rng(1, 2));
+    EXPECT_EQ(d.at(0, 0), 10);
+    EXPECT_EQ(d.at(1, 1), 10);  // frame 0 is still due at edge 1
+    EXPECT_EQ(d.at(2, 1), -1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The Bench base, on the FIFO
+
+class FifoBase : public Bench<Vaxis_fifo> {
+public:
+    explicit FifoBase(StallConfig stall = {}, uint64_t seed = 1)
+        : Bench(seed),
+          in(add_input("fifo.s_axis", HELIOS_AXIS_SLAVE(dut(), s_axis), stall)),
+          out(add_output("fifo.m_axis", HELIOS_AXIS_MASTER(dut(), m_axis), stall, true)) {
+        start();
+    }
+    void frame(const std::vector<uint64_t>& px, int w, int h) {
+        in.push_frame(px, w, h);
+        out.scoreboard().expect_frame(px, w, h);
+    }
+    using Bench::add_agent;
+    using Bench::add_check;
+    using Bench::add_pending;
+    Input<SData>& in;
+    Output<SData>& out;
+};
+
+HELIOS_STALL_SWEEP(BenchBase);
+
+TEST_P(BenchBase, RunsToTheLastPredictionInEveryMode) {
+    const uint64_t seed = this->seed(3000);
+    FifoBase b(stall(seed), seed);
+    std::mt19937_64 rng = make_rng(seed, 1);
+    for (int f = 0; f < 3; ++f) b.frame(random_pixels(rng, 15 * 4), 15, 4);
+    ASSERT_TRUE(b.run(10000)) << b.summary();
+    HELIOS_EXPECT_BENCH(b);
+    EXPECT_EQ(b.in.frame_starts(), (std::vector<uint64_t>{0, 60, 120}));
+    EXPECT_EQ(b.out.sink().received(), 180u);
+    EXPECT_NE(b.summary().find("fifo.m_axis: ok, 180 item(s) matched"), std::string::npos)
+        << b.summary();
+    EXPECT_NE(b.summary().find("fifo.s_axis: 180 beat(s) sent, 0 queued"), std::string::npos)
+        << b.summary();
+    EXPECT_EQ(measure_cycles(b.in.source(), b.out.sink()).pixels, 180u);
+}
+
+TEST(BenchBase, MismatchStopsTheRunAndLeadsTheSummary) {
+    FifoBase b;
+    b.in.push({5});
+    b.in.push({6});
+    b.out.expect({5});
+    b.out.expect({7});
+    ASSERT_TRUE(b.run(1000));
+    EXPECT_FALSE(b.ok());
+    EXPECT_FALSE(b.passed());
+    EXPECT_EQ(b.summary().rfind("fifo.m_axis: mismatch at item 1", 0), 0u) << b.summary();
+}
+
+TEST(BenchBase, ProtocolErrorFailsTheBench) {
+    FifoBase b;
+    FlakySource bad(b.dut());
+    b.add_agent(bad);  // drives s_axis after the bench's own source: a master breaking the rule
+    b.out.sink().hold(true);
+    b.sim().run_until([] { return false; }, 60);
+    EXPECT_FALSE(b.ok());
+    EXPECT_NE(b.summary().find("fifo.s_axis: AXI4-Stream rule broken"), std::string::npos)
+        << b.summary();
+}
+
+TEST(BenchBase, ChecksAndPendingWork) {
+    FifoBase b;
+    bool busy = true;
+    std::string error;
+    b.add_pending([&] { return busy; });
+    b.add_check([&] { return error; });
+    EXPECT_FALSE(b.run(20)) << "pending work must keep run() going";
+    busy = false;
+    EXPECT_TRUE(b.run(20));
+    EXPECT_TRUE(b.passed()) << b.summary();
+    error = "model: broken";
+    EXPECT_FALSE(b.passed());
+    EXPECT_EQ(b.summary().rfind("model: broken", 0), 0u) << b.summary();
+}
+
+TEST(BenchBase, UncheckedOutputRunsUntilQuiet) {
+    FifoBase b;
+    b.out.set_checked(false);
+    for (uint64_t i = 0; i < 30; ++i) b.in.push({i});
+    b.out.expect({12345});  // would mismatch if checked
+    ASSERT_TRUE(b.run_quiet(10, 1000));
+    EXPECT_TRUE(b.passed()) << b.summary();
+    EXPECT_EQ(b.out.sink().received(), 30u);
+    EXPECT_NE(b.summary().find("30 word(s), not checked word by word"), std::string::npos);
+}
+
+TEST(AxisSink, HoldKeepsTreadyLow) {
+    FifoBase b;
+    for (uint64_t i = 0; i < 10; ++i) b.in.push({i});
+    for (uint64_t i = 0; i < 10; ++i) b.out.expect({i});
+    b.out.sink().hold(true);
+    b.sim().run_until([] { return false; }, 50);
+    EXPECT_EQ(b.out.sink().received(), 0u);
+    b.out.sink().hold(false);
+    const uint64_t from = b.sim().cycle() + 3;
+    b.out.sink().hold_between(from, from + 5);
+    ASSERT_TRUE(b.run(100));
+    HELIOS_EXPECT_BENCH(b);
+    // One beat per cycle but for the five held cycles.
+    const auto& c = b.out.sink().beat_cycles();
+    ASSERT_EQ(c.size(), 10u);
+    for (size_t i = 1; i < c.size(); ++i)
+        EXPECT_EQ(c[i] - c[i - 1], c[i] == from + 5 ? 6u : 1u) << "beat " << i;
+    EXPECT_EQ(std::count(c.begin(), c.end(), from + 5), 1);
 }
 
 // ---------------------------------------------------------------------------------------------
