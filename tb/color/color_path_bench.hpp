@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated color_path (2 colors, 640x480): RGB565 frames in, records checked against the golden chain.
+// Test bench around a verilated color_path (2 colors, 640x480): RGB565 frames in, records checked
+// against the golden chain.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated rgb565_to_gray: drives RGB565 frames, checks the gray stream against the golden model.
+// Test bench around a verilated rgb565_to_gray: drives RGB565 frames, checks the gray stream
+// against the golden model.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated 8-color streak_finder: label frames in, record words checked against the golden model.
+// Test bench around a verilated 8-color streak_finder: label frames in, record words checked
+// against the golden model.
 #pragma once
 
 #include <cstdint>

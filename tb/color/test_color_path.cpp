@@ -103,8 +103,7 @@ TEST_P(PathStall, BoundsAndSizesChangeOnBackToBackFrames) {
     const Rgb565Frame fruits = photograph(HELIOS_VECTORS_DIR, "fruits_160x120.png");
     const Rgb565Frame all = every_color();
     auto crop = [](const Rgb565Frame& f, int x0, int y0, int w, int h) {
-        Rgb565Frame c{std::vector<uint16_t>(static_cast<size_t>(w) * static_cast<size_t>(h)), w,
-                      h};
+        Rgb565Frame c{std::vector<uint16_t>(static_cast<size_t>(w) * static_cast<size_t>(h)), w, h};
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
                 c.pixels[static_cast<size_t>(y * w + x)] =

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// streak_finder RTL (8 colors) against the golden model: exact streams, sizes changing per frame, framing errors, and overflow that is never silent.
+// streak_finder RTL (8 colors) against the golden model: exact streams, sizes changing per frame,
+// framing errors, and overflow that is never silent.
 #include <cstdint>
 #include <vector>
 
@@ -46,10 +47,10 @@ TEST_P(StreakStall, SizesChangeOnBackToBackFrames) {
     const uint64_t seed = this->seed(960);
     StreakBench b(stall(seed), seed);
     const std::vector<LabelFrame> frames{
-        blob_labels(97, 31, 8, seed),     blob_labels(33, 7, 8, seed + 1),
-        LabelFrame{{0xff, 0x0f}, 2, 1},   blob_labels(640, 3, 8, seed + 2),
+        blob_labels(97, 31, 8, seed),      blob_labels(33, 7, 8, seed + 1),
+        LabelFrame{{0xff, 0x0f}, 2, 1},    blob_labels(640, 3, 8, seed + 2),
         blob_labels(12, 480, 8, seed + 3), blob_labels(31, 97, 8, seed + 4),
-        blob_labels(2, 1, 8, seed + 5),   blob_labels(97, 31, 8, seed + 6),
+        blob_labels(2, 1, 8, seed + 5),    blob_labels(97, 31, 8, seed + 6),
         blob_labels(96, 32, 8, seed + 7)};
     uint64_t pixels = 0;
     for (const LabelFrame& f : frames) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated harris_core: drives frames, predicts both output streams with the golden model, checks them.
+// Test bench around a verilated harris_core: drives frames, predicts both output streams with the
+// golden model, checks them.
 #pragma once
 
 #include <cstdint>
@@ -60,8 +61,7 @@ inline void expect_harris_features(Scoreboard& sb, const golden::HarrisFrame& g)
 }
 
 inline void expect_harris_strength(Scoreboard& sb, const golden::HarrisFrame& g) {
-    sb.expect_frame(std::vector<uint64_t>(g.strength.begin(), g.strength.end()), g.width,
-                    g.height);
+    sb.expect_frame(std::vector<uint64_t>(g.strength.begin(), g.strength.end()), g.width, g.height);
 }
 
 // The harris_core's three streams and its settings; everything else is the Bench base.
@@ -79,8 +79,8 @@ public:
                 bool keep)
         : Bench<Model>(x_seed),
           src_(this->add_input("harris.s_axis", HELIOS_AXIS_SLAVE(this->dut(), s_axis), source)),
-          feat_(this->add_output("harris.m_axis_feat",
-                                 HELIOS_AXIS_MASTER(this->dut(), m_axis_feat), features, keep)),
+          feat_(this->add_output("harris.m_axis_feat", HELIOS_AXIS_MASTER(this->dut(), m_axis_feat),
+                                 features, keep)),
           strength_(this->add_output("harris.m_axis_strength",
                                      HELIOS_AXIS_MASTER(this->dut(), m_axis_strength), strength,
                                      keep)),

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated pq_core: replays word streams, predicts the output with the golden stream model, checks it.
+// Test bench around a verilated pq_core: replays word streams, predicts the output with the golden
+// stream model, checks it.
 #pragma once
 
 #include <cstdint>
@@ -65,8 +66,12 @@ public:
         const uint64_t mask = (uint64_t{1} << cfg_.dist_bits()) - 1;
         dist_.junk_between([mask](std::mt19937_64& rng) { return rng() & mask; },
                            make_rng(stall.seed, 0x444953));  // "DIS"
-        in_.on_beat = [this](const Beat&, uint64_t c) { in_cycles_.push_back(c); };
-        out_.on_beat = [this](const Beat&, uint64_t c) { out_cycles_.push_back(c); };
+        in_.on_beat = [this](const Beat&, uint64_t c) {
+            in_cycles_.push_back(c);
+        };
+        out_.on_beat = [this](const Beat&, uint64_t c) {
+            out_cycles_.push_back(c);
+        };
         this->dut().err_clear_i = 0;
         apply_min_dist(this->dut(), 0);
         this->add_agent(probe_);

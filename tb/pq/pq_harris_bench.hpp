@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around harris_core feeding pq_core: both verilated cores as one clocked model, every stream checked against the golden models.
+// Test bench around harris_core feeding pq_core: both verilated cores as one clocked model, every
+// stream checked against the golden models.
 #pragma once
 
 #include <cstdint>
@@ -80,15 +81,15 @@ public:
 
     PqHarrisBench(ChainStalls stalls, uint64_t seed)
         : Bench(seed),
-          pixels_(add_input("harris.s_axis", HELIOS_AXIS_SLAVE(dut().harris, s_axis),
-                            stalls.pixels)),
+          pixels_(
+              add_input("harris.s_axis", HELIOS_AXIS_SLAVE(dut().harris, s_axis), stalls.pixels)),
           strength_(add_output("harris.m_axis_strength",
-                               HELIOS_AXIS_MASTER(dut().harris, m_axis_strength),
-                               stalls.strength)),
+                               HELIOS_AXIS_MASTER(dut().harris, m_axis_strength), stalls.strength)),
           link_(add_tap("harris.m_axis_feat", HELIOS_AXIS_MASTER(dut().harris, m_axis_feat))),
           lists_(add_output("pq.m_axis", HELIOS_AXIS_MASTER(dut().pq, m_axis), stalls.lists)),
           harris_settings_(add_frame_settings<HarrisSettings>(
-              pixels_, [this](const HarrisSettings& s) { apply_harris_settings(dut().harris, s); })),
+              pixels_,
+              [this](const HarrisSettings& s) { apply_harris_settings(dut().harris, s); })),
           dist_(add_frame_settings<uint64_t>(
               link_first_words_, [this] { return link_.handshakes(); },
               [this](const uint64_t& d) { apply_min_dist(dut().pq, d); })),
@@ -96,8 +97,12 @@ public:
         const uint64_t mask = (uint64_t{1} << cfg_.dist_bits()) - 1;
         dist_.junk_between([mask](std::mt19937_64& rng) { return rng() & mask; },
                            make_rng(seed, 0x444953));  // "DIS"
-        link_.on_beat = [this](const Beat&, uint64_t c) { link_cycles_.push_back(c); };
-        lists_.on_beat = [this](const Beat&, uint64_t c) { list_cycles_.push_back(c); };
+        link_.on_beat = [this](const Beat&, uint64_t c) {
+            link_cycles_.push_back(c);
+        };
+        lists_.on_beat = [this](const Beat&, uint64_t c) {
+            list_cycles_.push_back(c);
+        };
         apply_harris_settings(dut().harris, HarrisSettings{});
         dut().harris.err_clear_i = 0;
         dut().pq.err_clear_i = 0;
@@ -181,7 +186,7 @@ private:
         return pq_predict_ready_low(h, pq_out_fifo_words(cfg_.n));
     }
 
-    const golden::PqConfig cfg_{};  // Vpq_core: N = 20 on the Harris word
+    const golden::PqConfig cfg_{};            // Vpq_core: N = 20 on the Harris word
     std::vector<uint64_t> link_first_words_;  // before dist_, which refers to it
     Input<CData>& pixels_;
     Output<SData>& strength_;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// docs/pq.md section 7 as a model: the edges at which pq_core lowers s_axis_tready, predicted from the streams it saw.
+// docs/pq.md section 7 as a model: the edges at which pq_core lowers s_axis_tready, predicted from
+// the streams it saw.
 #pragma once
 
 #include <algorithm>
@@ -23,11 +24,11 @@ constexpr uint64_t pq_out_fifo_words(int n) {
 
 // What happened on pq_core's ports, cycle by cycle, as the model needs it.
 struct PqPortHistory {
-    std::vector<golden::PqWord> in;   // every input word, in order
-    std::vector<uint64_t> in_cycles;  // the handshake edge of each
-    std::vector<uint64_t> out_cycles; // the handshake edge of every output word, in order
-    std::vector<size_t> list_sizes;   // entries of each list, in order (the golden model's)
-    uint64_t first_edge = 0;          // the first and last edge observed (out of reset)
+    std::vector<golden::PqWord> in;    // every input word, in order
+    std::vector<uint64_t> in_cycles;   // the handshake edge of each
+    std::vector<uint64_t> out_cycles;  // the handshake edge of every output word, in order
+    std::vector<size_t> list_sizes;    // entries of each list, in order (the golden model's)
+    uint64_t first_edge = 0;           // the first and last edge observed (out of reset)
     uint64_t last_edge = 0;
 };
 

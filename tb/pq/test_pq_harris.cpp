@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// pq_core fed by the Harris RTL: both verilated cores as one model on real and synthetic frames, all stall modes, and the camera never slowed by the PQ.
+// pq_core fed by the Harris RTL: both verilated cores as one model on real and synthetic frames,
+// all stall modes, and the camera never slowed by the PQ.
 #include <cstdint>
 #include <iostream>
 #include <string>
@@ -59,7 +60,8 @@ void run_chain(PqHarrisBench& bench, const std::vector<ChainFrame>& frames, uint
 void expect_camera_not_slowed(const PqHarrisBench& chain, const std::vector<ChainFrame>& frames,
                               const ChainStalls& stalls) {
     HarrisBench<Vharris_core> alone(stalls.pixels, StallConfig{}, stalls.strength, 1, false);
-    for (const ChainFrame& f : frames) alone.push_frame(f.gray, {f.gray.cols, f.gray.rows, 0, f.nms});
+    for (const ChainFrame& f : frames)
+        alone.push_frame(f.gray, {f.gray.cols, f.gray.rows, 0, f.nms});
     ASSERT_TRUE(alone.run(cycle_budget(frames))) << alone.summary();
     HELIOS_ASSERT_BENCH(alone);
     EXPECT_EQ(chain.pixels().user_cycles(), alone.source().user_cycles())
@@ -132,8 +134,8 @@ TEST_P(PqHarrisChain, ShortFramesAfterFullListsNeverSlowTheCamera) {
     run_chain(bench, frames);
     EXPECT_GT(bench.candidates(), 40u * 20u);
     expect_camera_not_slowed(bench, frames, stalls);
-    std::cout << "[ chain ] " << helios::tb::to_string(mode()) << ", short frames: "
-              << bench.candidates() << " candidates, s_axis_tready low at "
+    std::cout << "[ chain ] " << helios::tb::to_string(mode())
+              << ", short frames: " << bench.candidates() << " candidates, s_axis_tready low at "
               << bench.ready_low().size() << " edges, link stalls "
               << bench.link_monitor().stall_cycles() << "\n";
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Test bench around a verilated tm_core: image and feature sources, the SRAM model, the pair sink and its golden predictions.
+// Test bench around a verilated tm_core: image and feature sources, the SRAM model, the pair sink
+// and its golden predictions.
 #pragma once
 
 #include <cstdint>
@@ -28,9 +29,9 @@ enum class FeatureRelease {
 inline std::vector<Beat> feature_beats(const std::vector<golden::TmFeature>& f) {
     std::vector<Beat> b;
     for (const auto& p : f)
-        b.push_back({formats::harris::pack({1, static_cast<uint32_t>(p.x),
-                                            static_cast<uint32_t>(p.y)}),
-                     false, b.empty()});
+        b.push_back(
+            {formats::harris::pack({1, static_cast<uint32_t>(p.x), static_cast<uint32_t>(p.y)}),
+             false, b.empty()});
     b.push_back({formats::harris::marker(f.size()), true, f.empty()});
     return b;
 }
@@ -82,8 +83,7 @@ public:
     TmBench(StallConfig stall, uint64_t x_seed, unsigned sram_latency,
             FeatureRelease rel = FeatureRelease::WithSearch)
         : Bench<Model>(x_seed),
-          pix_(this->add_input("tm.s_axis_pix", HELIOS_AXIS_SLAVE(this->dut(), s_axis_pix),
-                               stall)),
+          pix_(this->add_input("tm.s_axis_pix", HELIOS_AXIS_SLAVE(this->dut(), s_axis_pix), stall)),
           feat_(this->add_input("tm.s_axis_feat", HELIOS_AXIS_SLAVE(this->dut(), s_axis_feat),
                                 other(stall, 1))),
           pairs_(this->add_output("tm.m_axis_pair", HELIOS_AXIS_MASTER(this->dut(), m_axis_pair),
@@ -144,8 +144,8 @@ public:
         for (const auto& p : g.pairs) {
             const auto w = formats::tm::pack(p);
             for (int k = 0; k < 3; ++k)
-                pairs_.expect({w[k], false, first && k == 0, static_cast<int>(p.x),
-                               static_cast<int>(p.y)});
+                pairs_.expect(
+                    {w[k], false, first && k == 0, static_cast<int>(p.x), static_cast<int>(p.y)});
             first = false;
         }
         pairs_.expect({golden::tm_marker(g), true, first, -1, -1});

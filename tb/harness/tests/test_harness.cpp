@@ -770,9 +770,13 @@ struct SettingsRig {
     std::vector<uint64_t> starts{0, 3, 4};
     uint64_t taken = 0;
     int shown = -1;
-    FrameSettings<int> agent{starts, [this] { return taken; }, [this](const int& v) { shown = v; }};
+    FrameSettings<int> agent{starts, [this] { return taken; },
+                             [this](const int& v) {
+                                 shown = v;
+                             }};
     explicit SettingsRig(uint64_t delay = 0)
-        : agent(starts, [this] { return taken; }, [this](const int& v) { shown = v; }, delay) {
+        : agent(
+              starts, [this] { return taken; }, [this](const int& v) { shown = v; }, delay) {
         agent.add(10);
         agent.add(20);
         agent.add(30);

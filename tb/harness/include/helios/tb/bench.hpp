@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The skeleton every core's bench shares: one Sim, its streams with monitors and scoreboards, run, passed, summary.
+// The skeleton every core's bench shares: one Sim, its streams with monitors and scoreboards, run,
+// passed, summary.
 #pragma once
 
 #include <cstdint>
@@ -146,7 +147,8 @@ private:
 template <class T>
 class Tap final : public BenchStream {
 public:
-    Tap(std::string name, AxisSignals<T> sig) : name_(std::move(name)), monitor_(sig, name_), sb_(name_) {
+    Tap(std::string name, AxisSignals<T> sig)
+        : name_(std::move(name)), monitor_(sig, name_), sb_(name_) {
         monitor_.on_beat = [this](const Beat& b, uint64_t cycle) {
             sb_.check(b, cycle);
             if (on_beat) on_beat(b, cycle);
@@ -166,7 +168,9 @@ public:
     bool ok() const override { return monitor_.ok() && sb_.ok(); }
     bool done() const override { return sb_.done(); }
     uint64_t handshakes() const override { return monitor_.handshakes(); }
-    std::string summary() const override { return monitor_.ok() ? sb_.summary() : monitor_.error(); }
+    std::string summary() const override {
+        return monitor_.ok() ? sb_.summary() : monitor_.error();
+    }
 
     AxisMonitor<T>& monitor_agent() { return monitor_; }
 

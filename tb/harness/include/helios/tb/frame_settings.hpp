@@ -34,8 +34,8 @@ public:
     // (AxisSource::sent(), or a monitor's handshakes() on a stream between two models); `apply`
     // writes one frame's settings to the ports. Both must outlive the agent. `delay`: edges from
     // the first beat's handshake to the edge at which the core samples (0: the same edge).
-    FrameSettings(const std::vector<uint64_t>& starts, std::function<uint64_t()> taken,
-                  Apply apply, uint64_t delay = 0)
+    FrameSettings(const std::vector<uint64_t>& starts, std::function<uint64_t()> taken, Apply apply,
+                  uint64_t delay = 0)
         : starts_(starts), taken_(std::move(taken)), apply_(std::move(apply)), delay_(delay) {}
 
     // The k-th settings belong to the frame of the k-th start; frames after the last settings

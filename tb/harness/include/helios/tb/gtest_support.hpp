@@ -62,8 +62,8 @@ private:
 // HELIOS_STALL_SWEEP(MyCoreStall); TEST_P(MyCoreStall, Name) { ... } runs Name in every stall
 // mode as "Modes/MyCoreStall.Name/<mode>". Register the executable with gtest_discover_tests(...
 // NO_PRETTY_VALUES ...) so the ctest name is the gtest name.
-#define HELIOS_STALL_SWEEP(Suite)                                                          \
-    class Suite : public ::helios::tb::gtest::StallSweep {};                               \
+#define HELIOS_STALL_SWEEP(Suite)                                                                \
+    class Suite : public ::helios::tb::gtest::StallSweep {};                                     \
     INSTANTIATE_TEST_SUITE_P(Modes, Suite, ::testing::ValuesIn(::helios::tb::all_stall_modes()), \
                              ::helios::tb::gtest::StallModeName{})
 
