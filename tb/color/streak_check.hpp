@@ -12,6 +12,7 @@
 #include "helios/golden/streak.hpp"
 #include "helios/tb/axis_signals.hpp"
 #include "helios/tb/format.hpp"
+#include "helios/tb/gtest_support.hpp"
 
 namespace helios::tb::color {
 
@@ -85,6 +86,21 @@ inline ::testing::AssertionResult lossy_stream_ok(const std::vector<golden::Stre
                << "overflow_o = " << overflow_o << " with " << lost << " missing";
     return ::testing::AssertionSuccess()
            << lost << " of " << want.size() << " words dropped and counted";
+}
+
+// For a streak_finder or color_path bench with `frames` frames of `pixels` pixels in all queued,
+// sparse enough for the FIFO in every stall mode: runs them, then every record bit-exact,
+// nothing dropped, no error flag, every frame's end-of-frame word, more than `min_words` words.
+template <class B>
+void expect_every_record(B& b, uint64_t pixels, size_t frames, size_t min_words) {
+    ASSERT_TRUE(b.run(20 * pixels + 100000)) << "hang: " << b.summary();
+    HELIOS_ASSERT_BENCH(b);
+    const auto& d = b.sim().dut();
+    EXPECT_EQ(d.dropped_o, 0u);
+    EXPECT_EQ(d.overflow_o, 0);
+    EXPECT_EQ(d.frame_err_o, 0);
+    EXPECT_EQ(b.sink().last_cycles().size(), frames);
+    EXPECT_GT(b.scoreboard().matched(), min_words);
 }
 
 }  // namespace helios::tb::color

@@ -137,18 +137,8 @@ TEST_P(PathStall, BoundsAndSizesChangeOnBackToBackFrames) {
         {crop(all, 0, 128, 256, 64), thesis_bounds()},
         {crop(fruits, 3, 3, 61, 23), photo_bounds()},
     };
-    uint64_t pixels = 0;
-    for (const auto& [f, bounds] : frames) {
-        b.push_frame(f, bounds);
-        pixels += f.pixels.size();
-    }
-    ASSERT_TRUE(b.run(20 * pixels + 10000)) << "hang: " << b.summary();
-    HELIOS_ASSERT_BENCH(b);
-    const auto& d = b.sim().dut();
-    EXPECT_EQ(d.dropped_o, 0u);
-    EXPECT_EQ(d.frame_err_o, 0);
-    EXPECT_EQ(b.sink().last_cycles().size(), frames.size());
-    EXPECT_GT(b.scoreboard().matched(), 500u);
+    for (const auto& [f, bounds] : frames) b.push_frame(f, bounds);
+    expect_every_record(b, b.source().pushed(), frames.size(), 500);
 }
 
 // The densest two-color mask (1-pixel red/cyan stripes: a record every pixel) with a

@@ -18,25 +18,18 @@ using namespace helios::tb::color;
 
 HELIOS_STALL_SWEEP(StreakStall);
 
+void push_frames(StreakBench& b, const std::vector<LabelFrame>& frames) {
+    for (const LabelFrame& f : frames) b.push_frame(f);
+}
+
 // Sparse masks: runs at both row ends, one-pixel runs, overlapping colors, several sizes
 // (the 640x480 maximum, an odd one, the 2x1 minimum); every word must match.
 TEST_P(StreakStall, BlobFramesBitExact) {
     const uint64_t seed = this->seed(900);
     StreakBench b(stall(seed), seed);
-    const std::vector<LabelFrame> frames{
-        blob_labels(640, 480, 8, seed), blob_labels(97, 31, 8, seed + 1),
-        LabelFrame{{0xff, 0x0f}, 2, 1}, blob_labels(33, 7, 8, seed + 2)};
-    uint64_t pixels = 0;
-    for (const LabelFrame& f : frames) {
-        b.push_frame(f);
-        pixels += f.labels.size();
-    }
-    ASSERT_TRUE(b.run(20 * pixels + 100000)) << "hang: " << b.summary();
-    HELIOS_ASSERT_BENCH(b);
-    EXPECT_EQ(b.sim().dut().dropped_o, 0u);
-    EXPECT_EQ(b.sim().dut().overflow_o, 0);
-    EXPECT_EQ(b.sim().dut().frame_err_o, 0);
-    EXPECT_GT(b.scoreboard().matched(), 100u);
+    push_frames(b, {blob_labels(640, 480, 8, seed), blob_labels(97, 31, 8, seed + 1),
+                    LabelFrame{{0xff, 0x0f}, 2, 1}, blob_labels(33, 7, 8, seed + 2)});
+    expect_every_record(b, b.source().pushed(), 4, 100);
 }
 
 // Frames back to back whose sizes change every frame, from the 2x1 minimum to the 640-wide and
@@ -46,25 +39,12 @@ TEST_P(StreakStall, BlobFramesBitExact) {
 TEST_P(StreakStall, SizesChangeOnBackToBackFrames) {
     const uint64_t seed = this->seed(960);
     StreakBench b(stall(seed), seed);
-    const std::vector<LabelFrame> frames{
-        blob_labels(97, 31, 8, seed),      blob_labels(33, 7, 8, seed + 1),
-        LabelFrame{{0xff, 0x0f}, 2, 1},    blob_labels(640, 3, 8, seed + 2),
-        blob_labels(12, 480, 8, seed + 3), blob_labels(31, 97, 8, seed + 4),
-        blob_labels(2, 1, 8, seed + 5),    blob_labels(97, 31, 8, seed + 6),
-        blob_labels(96, 32, 8, seed + 7)};
-    uint64_t pixels = 0;
-    for (const LabelFrame& f : frames) {
-        b.push_frame(f);
-        pixels += f.labels.size();
-    }
-    ASSERT_TRUE(b.run(20 * pixels + 10000)) << "hang: " << b.summary();
-    HELIOS_ASSERT_BENCH(b);
-    const auto& d = b.sim().dut();
-    EXPECT_EQ(d.dropped_o, 0u);
-    EXPECT_EQ(d.frame_err_o, 0);
-    // Every frame's end of frame came out, in order.
-    EXPECT_EQ(b.sink().last_cycles().size(), frames.size());
-    EXPECT_GT(b.scoreboard().matched(), 200u);
+    push_frames(b, {blob_labels(97, 31, 8, seed), blob_labels(33, 7, 8, seed + 1),
+                    LabelFrame{{0xff, 0x0f}, 2, 1}, blob_labels(640, 3, 8, seed + 2),
+                    blob_labels(12, 480, 8, seed + 3), blob_labels(31, 97, 8, seed + 4),
+                    blob_labels(2, 1, 8, seed + 5), blob_labels(97, 31, 8, seed + 6),
+                    blob_labels(96, 32, 8, seed + 7)});
+    expect_every_record(b, b.source().pushed(), 9, 200);
 }
 
 // Dense masks with back-pressure: the FIFO overflows; what arrives must be the golden stream

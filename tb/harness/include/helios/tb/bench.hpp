@@ -80,9 +80,8 @@ public:
                               : monitor_.error());
     }
 
-    // Sim registration, in the order Bench uses.
-    AxisSource<T>& source_agent() { return source_; }
-    AxisMonitor<T>& monitor_agent() { return monitor_; }
+    // What Bench registers with the Sim, in this order.
+    std::vector<Agent*> agents() { return {&source_, &monitor_}; }
 
 private:
     std::string name_;
@@ -131,8 +130,7 @@ public:
                               " word(s), not checked word by word";
     }
 
-    AxisSink<T>& sink_agent() { return sink_; }
-    AxisMonitor<T>& monitor_agent() { return monitor_; }
+    std::vector<Agent*> agents() { return {&sink_, &monitor_}; }
 
 private:
     std::string name_;
@@ -172,7 +170,7 @@ public:
         return monitor_.ok() ? sb_.summary() : monitor_.error();
     }
 
-    AxisMonitor<T>& monitor_agent() { return monitor_; }
+    std::vector<Agent*> agents() { return {&monitor_}; }
 
 private:
     std::string name_;
@@ -250,36 +248,19 @@ protected:
 
     template <class T>
     Input<T>& add_input(std::string name, AxisSignals<T> sig, StallConfig stall) {
-        auto in = std::make_unique<Input<T>>(std::move(name), sig, stall);
-        Input<T>& ref = *in;
-        sim_.add(ref.source_agent());
-        sim_.add(ref.monitor_agent());
-        inputs_.push_back(&ref);
-        streams_.push_back(std::move(in));
-        return ref;
+        return own(std::make_unique<Input<T>>(std::move(name), sig, stall), inputs_);
     }
 
     // keep: the sink also stores every beat, for tests and tools that read the output back.
     template <class T>
     Output<T>& add_output(std::string name, AxisSignals<T> sig, StallConfig stall,
                           bool keep = false) {
-        auto out = std::make_unique<Output<T>>(std::move(name), sig, stall, keep);
-        Output<T>& ref = *out;
-        sim_.add(ref.sink_agent());
-        sim_.add(ref.monitor_agent());
-        outputs_.push_back(&ref);
-        streams_.push_back(std::move(out));
-        return ref;
+        return own(std::make_unique<Output<T>>(std::move(name), sig, stall, keep), outputs_);
     }
 
     template <class T>
     Tap<T>& add_tap(std::string name, AxisSignals<T> sig) {
-        auto tap = std::make_unique<Tap<T>>(std::move(name), sig);
-        Tap<T>& ref = *tap;
-        sim_.add(ref.monitor_agent());
-        outputs_.push_back(&ref);
-        streams_.push_back(std::move(tap));
-        return ref;
+        return own(std::make_unique<Tap<T>>(std::move(name), sig), outputs_);
     }
 
     // Per-frame settings of a tuser-framed input: frame k of `in` gets the k-th settings added,
@@ -321,6 +302,15 @@ protected:
     }
 
 private:
+    template <class S>
+    S& own(std::unique_ptr<S> stream, std::vector<const BenchStream*>& side) {
+        S& ref = *stream;
+        for (Agent* a : ref.agents()) sim_.add(*a);
+        side.push_back(&ref);
+        streams_.push_back(std::move(stream));
+        return ref;
+    }
+
     bool sources_done() const {
         for (const BenchStream* s : inputs_)
             if (!s->done()) return false;
