@@ -234,6 +234,7 @@ TEST(PqCycles, FullRateNoBackpressure) {
     EXPECT_EQ(k, static_cast<uint64_t>(kCfg.n));
     EXPECT_EQ(c.first_out - c.last_in, PqTiming::kMarkerToFirstOut);
     EXPECT_EQ(c.last_out - c.first_out, k);  // k entries and the marker, back to back
+    EXPECT_EQ(bench.ready_mismatch(), "");
     std::cout << "[ cycles ] " << n << " candidates: " << c.to_string() << "\n";
 }
 
@@ -268,6 +269,7 @@ TEST(PqCycles, NextFrameDuringReadout) {
         EXPECT_EQ(bench.input_monitor().stall_cycles(), extra == 0 ? 1u : 0u);
         // The second frame's candidates were taken back to back during the first readout.
         EXPECT_EQ(bench.input_monitor().bubble_cycles(), 0u);
+        EXPECT_EQ(bench.ready_mismatch(), "");
     }
 }
 
@@ -325,6 +327,7 @@ TEST(PqCycles, EmptyFramesEveryTwoClocks) {
     for (size_t i = 1; i < cyc.size(); ++i) EXPECT_EQ(cyc[i] - cyc[i - 1], 2u) << i;
     const auto c = helios::tb::measure_cycles(bench.source(), bench.sink());
     EXPECT_EQ(c.first_out - c.first_in, PqTiming::kMarkerToFirstOut);
+    EXPECT_EQ(bench.ready_mismatch(), "");
 }
 
 // Each error flag on its own, and err_clear_i.
