@@ -33,8 +33,8 @@ void validate(const Settings& s) {
         fail("Harris threshold " + std::to_string(s.harris_threshold) + " does not fit " +
              std::to_string(hr::HarrisThreshold::width) + " bits");
     if (!hr::PqMinDist::fits(s.pq_min_dist))
-        fail("priority-queue minimum distance " + std::to_string(s.pq_min_dist) +
-             " does not fit " + std::to_string(hr::PqMinDist::width) + " bits");
+        fail("priority-queue minimum distance " + std::to_string(s.pq_min_dist) + " does not fit " +
+             std::to_string(hr::PqMinDist::width) + " bits");
     if (!fits_signed(s.search_dx, hr::TmSearchDx::width) ||
         !fits_signed(s.search_dy, hr::TmSearchDy::width))
         fail("search offset (" + std::to_string(s.search_dx) + ", " + std::to_string(s.search_dy) +

@@ -71,8 +71,8 @@ struct RtlDevice::Impl {
     AxilMaster bus;
     UartMonitor uart;
     std::optional<Settings> written;  // what the registers hold
-    uint64_t frames = 0;     // process() calls
-    uint64_t hw_frames = 0;  // frames since the hardware's last (soft) reset
+    uint64_t frames = 0;              // process() calls
+    uint64_t hw_frames = 0;           // frames since the hardware's last (soft) reset
     uint64_t reads = 0;
 };
 
@@ -243,7 +243,8 @@ void RtlDevice::abort_frame(std::span<const uint16_t> rgb565, size_t pixels) {
         d.camera.push(Beat{rgb565[i], (i + 1) % static_cast<size_t>(s.width) == 0, i == 0});
     if (!d.sim.run_until([&] { return d.camera.idle(); }, d.opt.watchdog))
         throw std::runtime_error("rtl device: the cut frame's pixels were not taken");
-    d.write(hr::kControl, d.read(hr::kControl) | static_cast<uint32_t>(hr::ControlSoftReset::put(1)));
+    d.write(hr::kControl,
+            d.read(hr::kControl) | static_cast<uint32_t>(hr::ControlSoftReset::put(1)));
     for (int i = 0; i < 16; ++i) d.sim.tick();
     d.write(hr::kErrClear, 0xF);
     d.write(hr::kIrqStatus, 0x3F);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The system top against the golden back end, frame by frame: settings changes, mode switches, a soft reset, and its cycles.
+// The system top against the golden back end, frame by frame: settings changes, mode switches, a
+// soft reset, and its cycles.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -78,16 +79,35 @@ TEST(SystemLockstep, SettingsChangingEveryFrame) {
     s.height = size.height;
     for (int k = 0; k < 12; ++k) {
         switch (k) {
-            case 2: s.harris_threshold = 3; break;
-            case 3: s.harris_nms = false; break;
-            case 4: s.features = hs::FeatureSource::kPriorityQueue; break;
-            case 5: s.pq_min_dist = 30; break;
-            case 6: s.features = hs::FeatureSource::kTemplateMatch; break;  // an empty list
-            case 8: s.search_dx = 3, s.search_dy = -2; break;
-            case 9: s.colors[1].enable = false, s.colors[0].v_lo = 40; break;
-            case 10: s.color_enable = false; break;
-            case 11: s.color_enable = true, s.harris_nms = true, s.harris_threshold = 0; break;
-            default: break;
+            case 2:
+                s.harris_threshold = 3;
+                break;
+            case 3:
+                s.harris_nms = false;
+                break;
+            case 4:
+                s.features = hs::FeatureSource::kPriorityQueue;
+                break;
+            case 5:
+                s.pq_min_dist = 30;
+                break;
+            case 6:
+                s.features = hs::FeatureSource::kTemplateMatch;
+                break;  // an empty list
+            case 8:
+                s.search_dx = 3, s.search_dy = -2;
+                break;
+            case 9:
+                s.colors[1].enable = false, s.colors[0].v_lo = 40;
+                break;
+            case 10:
+                s.color_enable = false;
+                break;
+            case 11:
+                s.color_enable = true, s.harris_nms = true, s.harris_threshold = 0;
+                break;
+            default:
+                break;
         }
         golden.configure(s);
         rtl.configure(s);
@@ -134,8 +154,8 @@ TEST(SystemLockstep, SoftResetInMidFrameThenCorrectFrames) {
 // with no stall, and the frame's cycles are what the design gives (deterministic, asserted
 // exactly; docs/system.md gives them). Frame 1 adds the template matcher's pairs of frame 0.
 TEST(SystemCycles, FullFrameOnePixelPerClock) {
-    cv::Mat gray = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/aero1_640x480.png",
-                              cv::IMREAD_GRAYSCALE);
+    cv::Mat gray =
+        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/aero1_640x480.png", cv::IMREAD_GRAYSCALE);
     ASSERT_FALSE(gray.empty());
     cv::Mat bgr;
     cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
