@@ -138,7 +138,8 @@ function(helios_rtl_targets)
         list(APPEND stamps "${stamp}")
 
         # Yosys synth_xilinx; a latch left after it is an LDCE/LDPE primitive, and none is
-        # allowed. The xc7 run is part of lint.
+        # allowed. The xc7 run is part of lint. The include path goes in verilog_defaults so
+        # that the modules hierarchy -libdir loads find helios_formats.vh too.
         if(synth)
             set(ydirs "")
             foreach(d ${dirs})
@@ -158,7 +159,7 @@ function(helios_rtl_targets)
                 set(stat "${out}/${name}.stat")
                 add_custom_command(OUTPUT "${stat}"
                     COMMAND ${HELIOS_YOSYS} -q -l "${out}/${name}.log" -p
-                        "read_verilog -I${HELIOS_RTL_DIR}/common ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
+                        "verilog_defaults -add -I${HELIOS_RTL_DIR}/common; read_verilog ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
                     DEPENDS ${deps}
                     COMMENT "synth: yosys ${family} ${name}"
                     VERBATIM)

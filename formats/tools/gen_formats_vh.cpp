@@ -45,11 +45,14 @@ struct Section {
 std::vector<Section> sections() {
     using namespace hf;
     return {
-        {"frame_err_o of every raster framer: sticky stream-error flags (docs/framing.md)",
+        {"frame_err_o of every raster framer: sticky stream-error flags; overflow_count_o of every "
+         "core that drops words (docs/framing.md)",
          {word("FRAME_ERR", framing::kErrBits), field<framing::ErrSofEarly>("FRAME_ERR_SOF_EARLY"),
           field<framing::ErrEolEarly>("FRAME_ERR_EOL_EARLY"),
           field<framing::ErrEolLate>("FRAME_ERR_EOL_LATE"),
-          field<framing::ErrSofLate>("FRAME_ERR_SOF_LATE"), field<framing::ErrSize>("FRAME_ERR_SIZE")}},
+          field<framing::ErrSofLate>("FRAME_ERR_SOF_LATE"),
+          field<framing::ErrSize>("FRAME_ERR_SIZE"),
+          word("OVERFLOW_COUNT", framing::kOverflowCountBits)}},
         {"harris_core m_axis_feat: {strength, x, y}, then the marker {0, count} "
          "(docs/harris.md section 2); m_axis_strength: {0, strength}",
          {word("HARRIS_FEAT", harris::kWordBits), field<harris::FeatY>("HARRIS_FEAT_Y"),
@@ -57,6 +60,9 @@ std::vector<Section> sections() {
           field<harris::MarkerCount>("HARRIS_MARKER_COUNT"),
           word("HARRIS_STRENGTH", harris::kStrengthWordBits),
           field<harris::StrengthValue>("HARRIS_STRENGTH_S")}},
+        {"Inside harris_core: the tag of every pipeline item {in_image, y, x}",
+         {word("HARRIS_TAG", harris::kTagBits), field<harris::TagX>("HARRIS_TAG_X"),
+          field<harris::TagY>("HARRIS_TAG_Y"), field<harris::TagInImage>("HARRIS_TAG_IN")}},
         {"tm_core m_axis_pair: three 64-bit beats per pair, then the marker (docs/tm.md section 3)",
          {word("TM_BEAT", tm::kBeatBits), field<tm::PairNbrValid>("TM_PAIR_NBRV"),
           field<tm::PairSsd>("TM_PAIR_SSD"), field<tm::PairY2>("TM_PAIR_Y2"),
@@ -68,7 +74,9 @@ std::vector<Section> sections() {
          {word("TM_PE_RES", tm::kPeResBits), field<tm::PeResMeta>("TM_PE_RES_META"),
           field<tm::PeResNbrValid>("TM_PE_RES_NBRV"), field<tm::PeResNbr>("TM_PE_RES_NBR"),
           field<tm::PeResSsd>("TM_PE_RES_SSD"), field<tm::PeResV>("TM_PE_RES_V"),
-          field<tm::PeResU>("TM_PE_RES_U"), word("TM_PE_META", tm::kPeMetaBits),
+          field<tm::PeResU>("TM_PE_RES_U"), field<tm::PeNbrDown>("TM_PE_NBR_DOWN"),
+          field<tm::PeNbrUp>("TM_PE_NBR_UP"), field<tm::PeNbrRight>("TM_PE_NBR_RIGHT"),
+          field<tm::PeNbrLeft>("TM_PE_NBR_LEFT"), word("TM_PE_META", tm::kPeMetaBits),
           field<tm::PeMetaBy>("TM_PE_META_BY"), field<tm::PeMetaBx>("TM_PE_META_BX"),
           field<tm::PeMetaY>("TM_PE_META_Y"), field<tm::PeMetaX>("TM_PE_META_X")}},
         {"Inside tm_core: the dispatcher's SRAM read tag",

@@ -4,7 +4,7 @@
 // `include inside a module body (no include guard: each module needs its own copy).
 // A field NAME is word[NAME_LSB +: NAME_W]; a word NAME has NAME_W bits.
 
-// frame_err_o of every raster framer: sticky stream-error flags (docs/framing.md)
+// frame_err_o of every raster framer: sticky stream-error flags; overflow_count_o of every core that drops words (docs/framing.md)
 localparam integer FRAME_ERR_W = 5;
 localparam integer FRAME_ERR_SOF_EARLY_LSB = 0;
 localparam integer FRAME_ERR_SOF_EARLY_W = 1;
@@ -16,6 +16,7 @@ localparam integer FRAME_ERR_SOF_LATE_LSB = 3;
 localparam integer FRAME_ERR_SOF_LATE_W = 1;
 localparam integer FRAME_ERR_SIZE_LSB = 4;
 localparam integer FRAME_ERR_SIZE_W = 1;
+localparam integer OVERFLOW_COUNT_W = 24;
 
 // harris_core m_axis_feat: {strength, x, y}, then the marker {0, count} (docs/harris.md section 2); m_axis_strength: {0, strength}
 localparam integer HARRIS_FEAT_W = 32;
@@ -30,6 +31,15 @@ localparam integer HARRIS_MARKER_COUNT_W = 19;
 localparam integer HARRIS_STRENGTH_W = 16;
 localparam integer HARRIS_STRENGTH_S_LSB = 0;
 localparam integer HARRIS_STRENGTH_S_W = 13;
+
+// Inside harris_core: the tag of every pipeline item {in_image, y, x}
+localparam integer HARRIS_TAG_W = 21;
+localparam integer HARRIS_TAG_X_LSB = 0;
+localparam integer HARRIS_TAG_X_W = 10;
+localparam integer HARRIS_TAG_Y_LSB = 10;
+localparam integer HARRIS_TAG_Y_W = 10;
+localparam integer HARRIS_TAG_IN_LSB = 20;
+localparam integer HARRIS_TAG_IN_W = 1;
 
 // tm_core m_axis_pair: three 64-bit beats per pair, then the marker (docs/tm.md section 3)
 localparam integer TM_BEAT_W = 64;
@@ -68,6 +78,14 @@ localparam integer TM_PE_RES_V_LSB = 152;
 localparam integer TM_PE_RES_V_W = 5;
 localparam integer TM_PE_RES_U_LSB = 157;
 localparam integer TM_PE_RES_U_W = 6;
+localparam integer TM_PE_NBR_DOWN_LSB = 0;
+localparam integer TM_PE_NBR_DOWN_W = 22;
+localparam integer TM_PE_NBR_UP_LSB = 22;
+localparam integer TM_PE_NBR_UP_W = 22;
+localparam integer TM_PE_NBR_RIGHT_LSB = 44;
+localparam integer TM_PE_NBR_RIGHT_W = 22;
+localparam integer TM_PE_NBR_LEFT_LSB = 66;
+localparam integer TM_PE_NBR_LEFT_W = 22;
 localparam integer TM_PE_META_W = 38;
 localparam integer TM_PE_META_BY_LSB = 0;
 localparam integer TM_PE_META_BY_W = 9;

@@ -21,6 +21,15 @@ using MarkerCount = Field<0, 19>;
 inline constexpr unsigned kStrengthWordBits = 16;
 using StrengthValue = Field<0, 13>;
 
+// Inside harris_core: the tag every pipeline item carries from harris_frame_ctrl to the output
+// stage, {in_image, y[9:0], x[9:0]}, the raster position at which the item entered (y runs past
+// the image during the end-of-frame flush, with in_image low). Not seen outside the core;
+// defined here so the RTL has one description of it.
+using TagX = Field<0, 10>;
+using TagY = Field<10, 10>;
+using TagInImage = Field<20, 1>;
+inline constexpr unsigned kTagBits = 21;
+
 // Throws std::out_of_range if a field does not fit or strength is 0 (a zero-strength word
 // would read as a marker).
 inline uint32_t pack(const Feature& f) {

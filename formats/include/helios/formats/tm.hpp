@@ -84,6 +84,12 @@ using PeResSsd = Field<130, 22>;
 using PeResV = Field<152, 5>;
 using PeResU = Field<157, 6>;
 inline constexpr unsigned kPeResBits = 163;
+// The four neighbour SSDs inside PeResNbr, as offsets from its lsb.
+using PeNbrDown = Field<0, 22>;
+using PeNbrUp = Field<22, 22>;
+using PeNbrRight = Field<44, 22>;
+using PeNbrLeft = Field<66, 22>;
+static_assert(PeNbrLeft::msb + 1 == PeResNbr::width);
 
 // The dispatcher's SRAM read tag, returned with each word: {last, pe[2:0], tmpl, row[4:0],
 // word[3:0]}.
