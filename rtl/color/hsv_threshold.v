@@ -10,30 +10,32 @@
 module hsv_threshold #(
   parameter integer COLORS = 2 // colors tested at once, 1..8 (the thesis: red and cyan)
 ) (
-  input  wire                  clk,
-  input  wire                  rst,
+  input  wire                clk,
+  input  wire                rst,
 
-  input  wire [23:0]           s_axis_tdata, // {V, S, H}, as rgb565_to_hsv produces
-  input  wire                  s_axis_tvalid,
-  output wire                  s_axis_tready,
-  input  wire                  s_axis_tlast,
-  input  wire                  s_axis_tuser,
+  input  wire [HSV_W-1:0]    s_axis_tdata,  // {V, S, H} (HSV_*), as rgb565_to_hsv produces
+  input  wire                s_axis_tvalid,
+  output wire                s_axis_tready,
+  input  wire                s_axis_tlast,
+  input  wire                s_axis_tuser,
 
-  output wire [COLORS-1:0]     m_axis_tdata, // bit c: the pixel is in color c's box
-  output wire                  m_axis_tvalid,
-  input  wire                  m_axis_tready,
-  output wire                  m_axis_tlast,
-  output wire                  m_axis_tuser,
+  output wire [COLORS-1:0]   m_axis_tdata,  // bit c: the pixel is in color c's box
+  output wire                m_axis_tvalid,
+  input  wire                m_axis_tready,
+  output wire                m_axis_tlast,
+  output wire                m_axis_tuser,
 
   // Settings, color c in bits [8c+7:8c]; sampled with each frame's first pixel.
-  input  wire [COLORS-1:0]     color_en_i,
-  input  wire [8*COLORS-1:0]   h_lo_i,
-  input  wire [8*COLORS-1:0]   h_hi_i,
-  input  wire [8*COLORS-1:0]   s_lo_i,
-  input  wire [8*COLORS-1:0]   s_hi_i,
-  input  wire [8*COLORS-1:0]   v_lo_i,
-  input  wire [8*COLORS-1:0]   v_hi_i
+  input  wire [COLORS-1:0]   color_en_i,
+  input  wire [8*COLORS-1:0] h_lo_i,
+  input  wire [8*COLORS-1:0] h_hi_i,
+  input  wire [8*COLORS-1:0] s_lo_i,
+  input  wire [8*COLORS-1:0] s_hi_i,
+  input  wire [8*COLORS-1:0] v_lo_i,
+  input  wire [8*COLORS-1:0] v_hi_i
 );
+
+  `include "helios_formats.vh"
 
   generate
     if (COLORS < 1 || COLORS > 8) begin : gen_bad_colors
@@ -46,9 +48,9 @@ module hsv_threshold #(
   // The frame's first pixel already uses the new settings.
   wire take_settings = hs && s_axis_tuser;
 
-  wire [7:0] h = s_axis_tdata[7:0];
-  wire [7:0] s = s_axis_tdata[15:8];
-  wire [7:0] v = s_axis_tdata[23:16];
+  wire [HSV_H_W-1:0] h = s_axis_tdata[HSV_H_LSB +: HSV_H_W];
+  wire [HSV_S_W-1:0] s = s_axis_tdata[HSV_S_LSB +: HSV_S_W];
+  wire [HSV_V_W-1:0] v = s_axis_tdata[HSV_V_LSB +: HSV_V_W];
 
   // Settings of the current frame. Reset to all colors off, so nothing is labelled before
   // the first frame start has loaded real settings.

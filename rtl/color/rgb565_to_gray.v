@@ -9,21 +9,23 @@
 // Two stages, one pixel per clock; a stalled sink holds both stages (ready is the
 // pipeline enable).
 module rgb565_to_gray (
-  input  wire        clk,
-  input  wire        rst,
+  input  wire                clk,
+  input  wire                rst,
 
-  input  wire [15:0] s_axis_tdata,  // {R[4:0], G[5:0], B[4:0]}
-  input  wire        s_axis_tvalid,
-  output wire        s_axis_tready,
-  input  wire        s_axis_tlast,
-  input  wire        s_axis_tuser,
+  input  wire [RGB565_W-1:0] s_axis_tdata,  // {R, G, B} (RGB565_*)
+  input  wire                s_axis_tvalid,
+  output wire                s_axis_tready,
+  input  wire                s_axis_tlast,
+  input  wire                s_axis_tuser,
 
-  output wire [7:0]  m_axis_tdata,
-  output wire        m_axis_tvalid,
-  input  wire        m_axis_tready,
-  output wire        m_axis_tlast,
-  output wire        m_axis_tuser
+  output wire [7:0]          m_axis_tdata,
+  output wire                m_axis_tvalid,
+  input  wire                m_axis_tready,
+  output wire                m_axis_tlast,
+  output wire                m_axis_tuser
 );
+
+  `include "helios_formats.vh"
 
   localparam [14:0] R2Y = 15'd9798;
   localparam [14:0] G2Y = 15'd19235;
@@ -32,9 +34,16 @@ module rgb565_to_gray (
   // Only an output register that the sink does not take stops the pipeline.
   wire ce = m_axis_tready || !m_axis_tvalid;
 
-  wire [7:0] r8 = {s_axis_tdata[15:11], s_axis_tdata[15:13]};
-  wire [7:0] g8 = {s_axis_tdata[10:5],  s_axis_tdata[10:9]};
-  wire [7:0] b8 = {s_axis_tdata[4:0],   s_axis_tdata[4:2]};
+  wire [7:0] r8;
+  wire [7:0] g8;
+  wire [7:0] b8;
+
+  rgb565_expand u_expand (
+    .rgb565_i(s_axis_tdata),
+    .r8_o    (r8),
+    .g8_o    (g8),
+    .b8_o    (b8)
+  );
 
   // Stage 1: the three weighted channels.
   reg        s1_valid_q;

@@ -13,21 +13,23 @@
 // All stages advance on one enable, ce = m_axis_tready || !m_axis_tvalid, which is also
 // s_axis_tready (as in rgb565_to_gray): a stalled sink freezes the pipeline, nothing is lost.
 module rgb565_to_hsv (
-  input  wire        clk,
-  input  wire        rst,
+  input  wire                clk,
+  input  wire                rst,
 
-  input  wire [15:0] s_axis_tdata,  // {R[4:0], G[5:0], B[4:0]}
-  input  wire        s_axis_tvalid,
-  output wire        s_axis_tready,
-  input  wire        s_axis_tlast,
-  input  wire        s_axis_tuser,
+  input  wire [RGB565_W-1:0] s_axis_tdata,  // {R, G, B} (RGB565_*)
+  input  wire                s_axis_tvalid,
+  output wire                s_axis_tready,
+  input  wire                s_axis_tlast,
+  input  wire                s_axis_tuser,
 
-  output wire [23:0] m_axis_tdata,  // {V[7:0], S[7:0], H[7:0]}, H in 0..179
-  output wire        m_axis_tvalid,
-  input  wire        m_axis_tready,
-  output wire        m_axis_tlast,
-  output wire        m_axis_tuser
+  output wire [HSV_W-1:0]    m_axis_tdata,  // {V, S, H} (HSV_*), H in 0..179
+  output wire                m_axis_tvalid,
+  input  wire                m_axis_tready,
+  output wire                m_axis_tlast,
+  output wire                m_axis_tuser
 );
+
+  `include "helios_formats.vh"
 
   localparam [1:0] MAX_R = 2'd0;
   localparam [1:0] MAX_G = 2'd1;
@@ -63,9 +65,16 @@ module rgb565_to_hsv (
 
   wire ce = m_axis_tready || !m_axis_tvalid;
 
-  wire [7:0] r8 = {s_axis_tdata[15:11], s_axis_tdata[15:13]};
-  wire [7:0] g8 = {s_axis_tdata[10:5],  s_axis_tdata[10:9]};
-  wire [7:0] b8 = {s_axis_tdata[4:0],   s_axis_tdata[4:2]};
+  wire [7:0] r8;
+  wire [7:0] g8;
+  wire [7:0] b8;
+
+  rgb565_expand u_expand (
+    .rgb565_i(s_axis_tdata),
+    .r8_o    (r8),
+    .g8_o    (g8),
+    .b8_o    (b8)
+  );
 
   // Stage 1. Ties resolve as in OpenCV: R before G before B.
   wire       r_ge_g = (r8 >= g8);
@@ -182,6 +191,14 @@ module rgb565_to_hsv (
     end
   end
 
+  reg [HSV_W-1:0] hsv_word;
+  always @(*) begin
+    hsv_word                        = {HSV_W{1'b0}};
+    hsv_word[HSV_H_LSB +: HSV_H_W] = s5_h_q;
+    hsv_word[HSV_S_LSB +: HSV_S_W] = s5_s_q;
+    hsv_word[HSV_V_LSB +: HSV_V_W] = s5_v_q;
+  end
+
   // Only the valid bits are control state; the data registers are qualified by them.
   always @(posedge clk) begin
     if (rst) begin
@@ -204,7 +221,7 @@ module rgb565_to_hsv (
   wire unused_bits = ^{s_sum[27:20], s_sum[11:0], h_sum[28:20], h_sum[11:0]};
 
   assign s_axis_tready = ce;
-  assign m_axis_tdata  = {s5_v_q, s5_s_q, s5_h_q};
+  assign m_axis_tdata  = hsv_word;
   assign m_axis_tvalid = s5_valid_q;
   assign m_axis_tlast  = s5_last_q;
   assign m_axis_tuser  = s5_user_q;
