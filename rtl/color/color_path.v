@@ -5,46 +5,48 @@
 // docs/color.md section 4. The streak finder never stalls its input, so the enables of the
 // HSV and threshold pipelines are always high and s_axis_tready is 1: the path takes one
 // camera pixel per clock, and a consumer that falls behind loses records, which
-// overflow_o / dropped_o and the end-of-frame word report.
+// overflow_o / overflow_count_o and the end-of-frame word report.
 module color_path #(
   parameter integer COLORS          = 2,   // colors segmented at once, 1..8 (thesis: red and cyan)
   parameter integer WIDTH           = 640, // largest frame width, 2..1024
   parameter integer HEIGHT          = 480, // largest frame height, 1..512
   parameter integer FIFO_DEPTH_LOG2 = 4    // log2 of the streak event FIFO's entries, 2..10
 ) (
-  input  wire                  clk,
-  input  wire                  rst,
+  input  wire                        clk,
+  input  wire                        rst,
 
-  input  wire [15:0]           s_axis_tdata,  // RGB565 {R[4:0], G[5:0], B[4:0]}
-  input  wire                  s_axis_tvalid,
-  output wire                  s_axis_tready,
-  input  wire                  s_axis_tlast,
-  input  wire                  s_axis_tuser,
+  input  wire [RGB565_W-1:0]         s_axis_tdata,    // RGB565 {R, G, B} (RGB565_*)
+  input  wire                        s_axis_tvalid,
+  output wire                        s_axis_tready,
+  input  wire                        s_axis_tlast,
+  input  wire                        s_axis_tuser,
 
-  output wire [31:0]           m_axis_tdata,  // streak records and end-of-frame words (streak_finder)
-  output wire                  m_axis_tvalid,
-  input  wire                  m_axis_tready,
-  output wire                  m_axis_tlast,
-  output wire                  m_axis_tuser,
+  output wire [STREAK_W-1:0]         m_axis_tdata,    // streak records and end-of-frame words (streak_finder)
+  output wire                        m_axis_tvalid,
+  input  wire                        m_axis_tready,
+  output wire                        m_axis_tlast,
+  output wire                        m_axis_tuser,
 
   // Threshold settings (hsv_threshold), color c in bits [8c+7:8c]; sampled per frame.
-  input  wire [COLORS-1:0]     color_en_i,
-  input  wire [8*COLORS-1:0]   h_lo_i,
-  input  wire [8*COLORS-1:0]   h_hi_i,
-  input  wire [8*COLORS-1:0]   s_lo_i,
-  input  wire [8*COLORS-1:0]   s_hi_i,
-  input  wire [8*COLORS-1:0]   v_lo_i,
-  input  wire [8*COLORS-1:0]   v_hi_i,
+  input  wire [COLORS-1:0]           color_en_i,
+  input  wire [8*COLORS-1:0]         h_lo_i,
+  input  wire [8*COLORS-1:0]         h_hi_i,
+  input  wire [8*COLORS-1:0]         s_lo_i,
+  input  wire [8*COLORS-1:0]         s_hi_i,
+  input  wire [8*COLORS-1:0]         v_lo_i,
+  input  wire [8*COLORS-1:0]         v_hi_i,
   // Streak finder settings and status.
-  input  wire [10:0]           width_i,
-  input  wire [9:0]            height_i,
-  input  wire                  err_clear_i,
-  output wire [3:0]            frame_err_o,
-  output wire                  overflow_o,
-  output wire [23:0]           dropped_o
+  input  wire [10:0]                 width_i,
+  input  wire [9:0]                  height_i,
+  input  wire                        err_clear_i,
+  output wire [FRAME_ERR_W-1:0]      frame_err_o,
+  output wire                        overflow_o,
+  output wire [OVERFLOW_COUNT_W-1:0] overflow_count_o
 );
 
-  wire [23:0]       hsv_tdata;
+  `include "helios_formats.vh"
+
+  wire [HSV_W-1:0]  hsv_tdata;
   wire              hsv_tvalid;
   wire              hsv_tready;
   wire              hsv_tlast;
@@ -117,8 +119,8 @@ module color_path #(
     .height_i     (height_i),
     .err_clear_i  (err_clear_i),
     .frame_err_o  (frame_err_o),
-    .overflow_o   (overflow_o),
-    .dropped_o    (dropped_o)
+    .overflow_o      (overflow_o),
+    .overflow_count_o(overflow_count_o)
   );
 
 endmodule

@@ -6,40 +6,41 @@
 // is 1: a camera cannot wait); a pixel's records (at most one per color) and, on a frame's
 // last pixel, its end of frame go into an event FIFO as one entry, and a serializer sends
 // them one word per clock. An entry that finds no room is dropped whole and counted
-// (overflow_o, dropped_o, bit 31 of the frame's end word): nothing is lost silently. One
-// place is kept for ends of frame, so a consumer stall shorter than a frame never loses one.
-// The geometry comes from width_i/height_i sampled at each tuser beat, never from tlast, so
-// a broken stream cannot shift later frames; see the framing table in the spec.
+// (overflow_o, overflow_count_o, the dropped bit of the frame's end word): nothing is lost
+// silently. One place is kept for ends of frame, so a consumer stall shorter than a frame
+// never loses one. The framing is raster_framer's (docs/framing.md): the geometry comes from
+// width_i/height_i sampled at each tuser beat, never from tlast.
 module streak_finder #(
   parameter integer COLORS          = 2,   // label bits per pixel, 1..8
   parameter integer WIDTH           = 640, // largest frame width, 2..1024 (x is 10 bits in a record)
   parameter integer HEIGHT          = 480, // largest frame height, 1..512 (y is 9 bits in a record)
   parameter integer FIFO_DEPTH_LOG2 = 4    // log2 of the event FIFO's entries, 2..10
 ) (
-  input  wire              clk,
-  input  wire              rst,
+  input  wire                        clk,
+  input  wire                        rst,
 
-  input  wire [COLORS-1:0] s_axis_tdata,  // label bits, bit c = color c
-  input  wire              s_axis_tvalid,
-  output wire              s_axis_tready, // always 1
-  input  wire              s_axis_tlast,  // checked against width_i only
-  input  wire              s_axis_tuser,  // first pixel of a frame
+  input  wire [COLORS-1:0]           s_axis_tdata,    // label bits, bit c = color c
+  input  wire                        s_axis_tvalid,
+  output wire                        s_axis_tready,   // always 1
+  input  wire                        s_axis_tlast,    // checked against width_i only
+  input  wire                        s_axis_tuser,    // first pixel of a frame
 
-  output wire [31:0]       m_axis_tdata,  // record {color[2:0], y[8:0], x_start[9:0], x_end[9:0]},
-                                          // or end of frame {dropped, 7'b0, count[23:0]}
-  output wire              m_axis_tvalid,
-  input  wire              m_axis_tready,
-  output wire              m_axis_tlast,  // end-of-frame word
-  output wire              m_axis_tuser,  // first word of a frame
+  output wire [STREAK_W-1:0]         m_axis_tdata,    // record {color, y, x_start, x_end}, or end
+                                                      // of frame {dropped, 0, count} (STREAK_*)
+  output wire                        m_axis_tvalid,
+  input  wire                        m_axis_tready,
+  output wire                        m_axis_tlast,    // end-of-frame word
+  output wire                        m_axis_tuser,    // first word of a frame
 
-  input  wire [10:0]       width_i,       // frame width, 2..WIDTH, sampled with the tuser beat
-  input  wire [9:0]        height_i,      // frame height, 1..HEIGHT
-  input  wire              err_clear_i,   // clears frame_err_o, overflow_o, dropped_o
-  // Sticky: {bad size (the maximum was used), pixel outside a frame, tlast misplaced, frame cut short}
-  output wire [3:0]        frame_err_o,
-  output wire              overflow_o,    // sticky: some word was dropped
-  output wire [23:0]       dropped_o      // words dropped since the last clear, saturating
+  input  wire [10:0]                 width_i,         // frame width, 2..WIDTH, sampled with the tuser beat
+  input  wire [9:0]                  height_i,        // frame height, 1..HEIGHT
+  input  wire                        err_clear_i,     // clears frame_err_o, overflow_o, overflow_count_o
+  output wire [FRAME_ERR_W-1:0]      frame_err_o,     // sticky FRAME_ERR_* flags (docs/framing.md)
+  output wire                        overflow_o,      // sticky: some word was dropped
+  output wire [OVERFLOW_COUNT_W-1:0] overflow_count_o // words dropped since the last clear, saturating
 );
+
+  `include "helios_formats.vh"
 
   generate
     if (COLORS < 1 || COLORS > 8) begin : gen_bad_colors
@@ -56,54 +57,82 @@ module streak_finder #(
     end
   endgenerate
 
-  localparam integer WIDTH_M1_I  = WIDTH - 1;
-  localparam integer HEIGHT_M1_I = HEIGHT - 1;
-  localparam [9:0]   WIDTH_M1    = WIDTH_M1_I[9:0];
-  localparam [8:0]   HEIGHT_M1   = HEIGHT_M1_I[8:0];
-  localparam [10:0]  WIDTH_MAX   = WIDTH[10:0];
-  localparam [9:0]   HEIGHT_MAX  = HEIGHT[9:0];
   localparam integer DEPTH       = 1 << FIFO_DEPTH_LOG2;
   localparam integer DEPTH_M1    = DEPTH - 1;
   localparam [FIFO_DEPTH_LOG2:0] LEVEL_FULL  = DEPTH[FIFO_DEPTH_LOG2:0];
   localparam [FIFO_DEPTH_LOG2:0] LEVEL_SPARE = DEPTH_M1[FIFO_DEPTH_LOG2:0]; // one place kept for ends of frame
   localparam [COLORS-1:0]        ONE_C       = 1;
-  // Event entry: {eof, dropped, count[23:0], y[8:0], x[9:0], end mask, ends-at-x mask, x_starts}.
-  localparam integer XS_W    = 10 * COLORS;
-  localparam integer ENTRY_W = 45 + 12 * COLORS;
+  localparam integer X_W        = STREAK_XS_W;        // a column
+  localparam integer Y_W        = STREAK_Y_W;         // a row
+  localparam integer CNT_W      = STREAK_END_COUNT_W; // records of a frame
+  localparam integer XS_W       = X_W * COLORS;
+  // Event entry, low to high: x_starts, ends-at-x mask, end mask, x, y, count, dropped, eof.
+  localparam integer E_XS_LSB   = 0;
+  localparam integer E_ATX_LSB  = E_XS_LSB + XS_W;
+  localparam integer E_MASK_LSB = E_ATX_LSB + COLORS;
+  localparam integer E_X_LSB    = E_MASK_LSB + COLORS;
+  localparam integer E_Y_LSB    = E_X_LSB + X_W;
+  localparam integer E_CNT_LSB  = E_Y_LSB + Y_W;
+  localparam integer E_DROP_LSB = E_CNT_LSB + CNT_W;
+  localparam integer E_EOF_LSB  = E_DROP_LSB + 1;
+  localparam integer ENTRY_W    = E_EOF_LSB + 1;
 
   // ---------------------------------------------------------------------------------------
   // Pixel side: framing and runs.
-  reg              in_frame_q, in_frame_d;
-  reg [9:0]        x_q, x_d;           // position of the next pixel
-  reg [8:0]        y_q, y_d;
-  reg [9:0]        x_last_q, x_last_d; // this frame's width - 1
-  reg [8:0]        y_last_q, y_last_d; // this frame's height - 1
   reg [COLORS-1:0] open_q, open_d;     // color c has a run open in this row
   reg [XS_W-1:0]   xs_q, xs_d;         // x_start of each open run
-  reg [23:0]       count_q, count_d;   // records of this frame so far
+  reg [CNT_W-1:0]  count_q, count_d;   // records of this frame so far
   reg              fdrop_q, fdrop_d;   // this frame lost a record
-  reg [3:0]        err_q, err_d;
-  reg [3:0]        err_set;
-  reg              ovf_q, ovf_d;
-  reg [23:0]       dropped_q, dropped_d;
 
   // The event this beat produces.
   reg              ev_eof;
   reg              ev_drop;
-  reg [23:0]       ev_count;
-  reg [8:0]        ev_y;
-  reg [9:0]        ev_x;
+  reg [CNT_W-1:0]  ev_count;
   reg [COLORS-1:0] ev_mask;
   reg [COLORS-1:0] ev_at_x;            // 1: the run ends at ev_x, 0: at ev_x - 1
   reg [XS_W-1:0]   ev_xs;
 
   wire [COLORS-1:0] lbl = s_axis_tdata;
-  wire              hs  = s_axis_tvalid;
 
-  wire       size_ok   = (width_i >= 11'd2) && (width_i <= WIDTH_MAX) && (height_i >= 10'd1) && (height_i <= HEIGHT_MAX);
-  wire [9:0] x_last_in = size_ok ? width_i[9:0] - 10'd1 : WIDTH_M1;
-  wire [8:0] y_last_in = size_ok ? height_i[8:0] - 9'd1 : HEIGHT_M1;
-  wire       at_x_last = (x_q == x_last_q);
+  // The pixel stream never stalls: every valid beat is taken. A beat that ends runs reports
+  // them at the open frame's position (next_x/next_y), which for a cut is where the cut frame
+  // stopped; on every other pixel it is the pixel's own position.
+  wire       fr_start;
+  wire       fr_cut;
+  wire       fr_pixel;
+  wire       fr_eol;
+  wire       fr_eof;
+  wire [9:0] ev_x;
+  wire [8:0] ev_y;
+
+  raster_framer #(
+    .MIN_W(2),
+    .MIN_H(1),
+    .MAX_W(WIDTH),
+    .MAX_H(HEIGHT)
+  ) u_framer (
+    .clk        (clk),
+    .rst        (rst),
+    .beat_i     (s_axis_tvalid),
+    .tuser_i    (s_axis_tuser),
+    .tlast_i    (s_axis_tlast),
+    .width_i    (width_i),
+    .height_i   (height_i),
+    .err_clear_i(err_clear_i),
+    .in_frame_o (),
+    .next_x_o   (ev_x),
+    .next_y_o   (ev_y),
+    .start_o    (fr_start),
+    .cut_o      (fr_cut),
+    .pixel_o    (fr_pixel),
+    .x_o        (),
+    .y_o        (),
+    .x_last_o   (),
+    .y_last_o   (),
+    .eol_o      (fr_eol),
+    .eof_o      (fr_eof),
+    .frame_err_o(frame_err_o)
+  );
 
   // Records in the event mask, for the frame count and the drop count.
   function [3:0] popcount(input [COLORS-1:0] m);
@@ -117,122 +146,81 @@ module streak_finder #(
   wire [FIFO_DEPTH_LOG2:0] ev_level;
   wire                     ev_empty;
   wire                     ev_full;
-  wire                     ev_want = hs && (ev_eof || (ev_mask != {COLORS{1'b0}}));
+  wire                     ev_want = ev_eof || (ev_mask != {COLORS{1'b0}});
   // An entry with an end of frame may take the last place; records alone leave it free.
   wire                     ev_room = ev_eof ? (ev_level != LEVEL_FULL) : (ev_level < LEVEL_SPARE);
   wire                     ev_push = ev_want && ev_room;
   wire                     ev_lost = ev_want && !ev_room;
-  wire [4:0]               lost_words = {1'b0, popcount(ev_mask)} + {4'd0, ev_eof};
-  wire [24:0]              dropped_sum = {1'b0, dropped_q} + {20'd0, lost_words};
+  wire [4:0]               lost_words = ev_lost ? {1'b0, popcount(ev_mask)} + {4'd0, ev_eof} : 5'd0;
+
+  overflow_counter #(
+    .LOST_W(5)
+  ) u_overflow (
+    .clk       (clk),
+    .rst       (rst),
+    .lost_i    (lost_words),
+    .clear_i   (err_clear_i),
+    .overflow_o(overflow_o),
+    .count_o   (overflow_count_o)
+  );
 
   integer c;
   integer k;
 
-  // Per beat: which runs end here, the next run state, and the framing (docs/color.md 3.1, 3.2).
+  // Per beat: which runs end here and the next run state (docs/color.md section 3).
   always @(*) begin
-    in_frame_d = in_frame_q;
-    x_d        = x_q;
-    y_d        = y_q;
-    x_last_d   = x_last_q;
-    y_last_d   = y_last_q;
     open_d     = open_q;
     xs_d       = xs_q;
     count_d    = count_q;
     fdrop_d    = fdrop_q;
-    err_set    = 4'b0000;
     ev_eof     = 1'b0;
     ev_drop    = fdrop_q;
     ev_count   = count_q;
-    ev_y       = y_q;
-    ev_x       = x_q;
     ev_mask    = {COLORS{1'b0}};
     ev_at_x    = {COLORS{1'b0}};
     ev_xs      = xs_q;
 
-    if (hs) begin
-      if (s_axis_tuser) begin
-        if (in_frame_q) begin
-          // Cut short: the runs still open end at the previous pixel, then the frame ends.
-          err_set[0] = 1'b1;
-          ev_eof     = 1'b1;
-          ev_mask    = open_q;
-          ev_count   = count_q + {20'd0, popcount(open_q)};
-        end
-        // This beat is pixel (0,0) of a new frame; with W >= 2 it ends no run.
-        in_frame_d = 1'b1;
-        x_last_d   = x_last_in;
-        y_last_d   = y_last_in;
-        x_d        = 10'd1;
-        y_d        = 9'd0;
-        open_d     = lbl;
-        xs_d       = {XS_W{1'b0}};
-        count_d    = 24'd0;
-        fdrop_d    = 1'b0;
-        if (!size_ok) err_set[3] = 1'b1;
-        if (s_axis_tlast) err_set[1] = 1'b1;
-      end else if (in_frame_q) begin
-        if (s_axis_tlast != at_x_last) err_set[1] = 1'b1;
-        for (c = 0; c < COLORS; c = c + 1) begin
-          // A zero ends an open run at x - 1; at the row end an open (or just opened) run
-          // ends at x. The two are exclusive: the first needs lbl[c] = 0, the second 1.
-          ev_mask[c]  = (open_q[c] && !lbl[c]) || (at_x_last && lbl[c]);
-          ev_at_x[c]  = at_x_last && lbl[c];
-          ev_xs[10*c +: 10] = open_q[c] ? xs_q[10*c +: 10] : x_q;
-          xs_d[10*c +: 10]  = ev_xs[10*c +: 10];
-        end
-        open_d   = at_x_last ? {COLORS{1'b0}} : lbl;
-        ev_count = count_q + {20'd0, popcount(ev_mask)};
-        count_d  = ev_count;
-        if (at_x_last) begin
-          x_d = 10'd0;
-          y_d = y_q + 9'd1;
-          if (y_q == y_last_q) begin
-            ev_eof     = 1'b1;
-            in_frame_d = 1'b0;
-          end
-        end else begin
-          x_d = x_q + 10'd1;
-        end
-      end else begin
-        err_set[2] = 1'b1;
+    if (fr_start) begin
+      if (fr_cut) begin
+        // Cut short: the runs still open end at the previous pixel, then the frame ends.
+        ev_eof   = 1'b1;
+        ev_mask  = open_q;
+        ev_count = count_q + {{(CNT_W - 4){1'b0}}, popcount(open_q)};
       end
+      // This beat is pixel (0,0) of a new frame; with W >= 2 it ends no run.
+      open_d  = lbl;
+      xs_d    = {XS_W{1'b0}};
+      count_d = {CNT_W{1'b0}};
+      fdrop_d = 1'b0;
+    end else if (fr_pixel) begin
+      for (c = 0; c < COLORS; c = c + 1) begin
+        // A zero ends an open run at x - 1; at the row end an open (or just opened) run
+        // ends at x. The two are exclusive: the first needs lbl[c] = 0, the second 1.
+        ev_mask[c]          = (open_q[c] && !lbl[c]) || (fr_eol && lbl[c]);
+        ev_at_x[c]          = fr_eol && lbl[c];
+        ev_xs[X_W*c +: X_W] = open_q[c] ? xs_q[X_W*c +: X_W] : ev_x;
+        xs_d[X_W*c +: X_W]  = ev_xs[X_W*c +: X_W];
+      end
+      open_d   = fr_eol ? {COLORS{1'b0}} : lbl;
+      ev_count = count_q + {{(CNT_W - 4){1'b0}}, popcount(ev_mask)};
+      count_d  = ev_count;
+      ev_eof   = fr_eof;
     end
 
     // A lost record marks its frame; a new frame starting in this beat starts clean.
-    if (ev_lost && !(hs && s_axis_tuser)) fdrop_d = 1'b1;
-    ovf_d     = (err_clear_i ? 1'b0 : ovf_q) | ev_lost;
-    dropped_d = err_clear_i ? 24'd0 : dropped_q;
-    if (ev_lost) dropped_d = dropped_sum[24] ? 24'hffffff : dropped_sum[23:0];
-    if (ev_lost && err_clear_i) dropped_d = {19'd0, lost_words};
-    err_d = (err_clear_i ? 4'b0000 : err_q) | err_set;
+    if (ev_lost && !fr_start) fdrop_d = 1'b1;
   end
 
   // Control state and counters are reset; x_start values are qualified by open_q.
   always @(posedge clk) begin
     if (rst) begin
-      in_frame_q <= 1'b0;
-      x_q        <= 10'd0;
-      y_q        <= 9'd0;
-      x_last_q   <= WIDTH_M1;
-      y_last_q   <= HEIGHT_M1;
-      open_q     <= {COLORS{1'b0}};
-      count_q    <= 24'd0;
-      fdrop_q    <= 1'b0;
-      err_q      <= 4'b0000;
-      ovf_q      <= 1'b0;
-      dropped_q  <= 24'd0;
+      open_q  <= {COLORS{1'b0}};
+      count_q <= {CNT_W{1'b0}};
+      fdrop_q <= 1'b0;
     end else begin
-      in_frame_q <= in_frame_d;
-      x_q        <= x_d;
-      y_q        <= y_d;
-      x_last_q   <= x_last_d;
-      y_last_q   <= y_last_d;
-      open_q     <= open_d;
-      count_q    <= count_d;
-      fdrop_q    <= fdrop_d;
-      err_q      <= err_d;
-      ovf_q      <= ovf_d;
-      dropped_q  <= dropped_d;
+      open_q  <= open_d;
+      count_q <= count_d;
+      fdrop_q <= fdrop_d;
     end
   end
 
@@ -242,9 +230,21 @@ module streak_finder #(
 
   // ---------------------------------------------------------------------------------------
   // Event FIFO: one entry per pixel that ends runs or a frame.
-  wire [ENTRY_W-1:0] ev_entry = {ev_eof, ev_drop, ev_count, ev_y, ev_x, ev_mask, ev_at_x, ev_xs};
+  reg  [ENTRY_W-1:0] ev_entry;
   wire [ENTRY_W-1:0] hd;
   reg                ev_pop;
+
+  always @(*) begin
+    ev_entry                            = {ENTRY_W{1'b0}};
+    ev_entry[E_XS_LSB +: XS_W]          = ev_xs;
+    ev_entry[E_ATX_LSB +: COLORS]       = ev_at_x;
+    ev_entry[E_MASK_LSB +: COLORS]      = ev_mask;
+    ev_entry[E_X_LSB +: X_W]            = ev_x;
+    ev_entry[E_Y_LSB +: Y_W]            = ev_y;
+    ev_entry[E_CNT_LSB +: CNT_W]        = ev_count;
+    ev_entry[E_DROP_LSB]                = ev_drop;
+    ev_entry[E_EOF_LSB]                 = ev_eof;
+  end
 
   sync_fifo #(
     .DATA_W    (ENTRY_W),
@@ -261,21 +261,21 @@ module streak_finder #(
     .level_o  (ev_level)
   );
 
-  wire              hd_eof   = hd[ENTRY_W-1];
-  wire              hd_drop  = hd[ENTRY_W-2];
-  wire [23:0]       hd_count = hd[ENTRY_W-3 -: 24];
-  wire [8:0]        hd_y     = hd[ENTRY_W-27 -: 9];
-  wire [9:0]        hd_x     = hd[ENTRY_W-36 -: 10];
-  wire [COLORS-1:0] hd_mask  = hd[XS_W + 2*COLORS - 1 -: COLORS];
-  wire [COLORS-1:0] hd_at_x  = hd[XS_W + COLORS - 1 -: COLORS];
-  wire [XS_W-1:0]   hd_xs    = hd[XS_W-1:0];
+  wire              hd_eof   = hd[E_EOF_LSB];
+  wire              hd_drop  = hd[E_DROP_LSB];
+  wire [CNT_W-1:0]  hd_count = hd[E_CNT_LSB +: CNT_W];
+  wire [Y_W-1:0]    hd_y     = hd[E_Y_LSB +: Y_W];
+  wire [X_W-1:0]    hd_x     = hd[E_X_LSB +: X_W];
+  wire [COLORS-1:0] hd_mask  = hd[E_MASK_LSB +: COLORS];
+  wire [COLORS-1:0] hd_at_x  = hd[E_ATX_LSB +: COLORS];
+  wire [XS_W-1:0]   hd_xs    = hd[E_XS_LSB +: XS_W];
 
   // ---------------------------------------------------------------------------------------
   // Serializer: the head entry's records in color order, then its end of frame, one word per
   // clock into the output register.
   reg [COLORS-1:0] done_q, done_d;     // records of the head entry already sent
   reg              out_valid_q, out_valid_d;
-  reg [31:0]       out_data_q, out_data_d;
+  reg [STREAK_W-1:0] out_data_q, out_data_d;
   reg              out_last_q, out_last_d;
   reg              out_user_q, out_user_d;
   reg              first_q, first_d;   // the next word starts a frame
@@ -284,24 +284,39 @@ module streak_finder #(
   wire [COLORS-1:0] pick   = rem & (~rem + ONE_C); // lowest color left
   wire              load   = !out_valid_q || m_axis_tready;
 
-  reg [2:0] pick_color;
-  reg [9:0] pick_xs;
-  reg       pick_at_x;
+  reg [STREAK_COLOR_W-1:0] pick_color;
+  reg [X_W-1:0]            pick_xs;
+  reg                      pick_at_x;
 
   always @(*) begin
-    pick_color = 3'd0;
-    pick_xs     = 10'd0;
-    pick_at_x   = 1'b0;
+    pick_color = {STREAK_COLOR_W{1'b0}};
+    pick_xs    = {X_W{1'b0}};
+    pick_at_x  = 1'b0;
     for (k = 0; k < COLORS; k = k + 1) begin
       if (pick[k]) begin
-        pick_color = k[2:0];
-        pick_xs     = hd_xs[10*k +: 10];
-        pick_at_x   = hd_at_x[k];
+        pick_color = k[STREAK_COLOR_W-1:0];
+        pick_xs    = hd_xs[X_W*k +: X_W];
+        pick_at_x  = hd_at_x[k];
       end
     end
   end
 
-  wire [9:0] pick_xe = pick_at_x ? hd_x : hd_x - 10'd1;
+  wire [X_W-1:0] pick_xe = pick_at_x ? hd_x : hd_x - 10'd1;
+
+  // The two output words (STREAK_*).
+  reg [STREAK_W-1:0] record_word;
+  reg [STREAK_W-1:0] end_word;
+
+  always @(*) begin
+    record_word = {STREAK_W{1'b0}};
+    record_word[STREAK_COLOR_LSB +: STREAK_COLOR_W] = pick_color;
+    record_word[STREAK_Y_LSB +: STREAK_Y_W]         = hd_y;
+    record_word[STREAK_XS_LSB +: STREAK_XS_W]       = pick_xs;
+    record_word[STREAK_XE_LSB +: STREAK_XE_W]       = pick_xe;
+    end_word = {STREAK_W{1'b0}};
+    end_word[STREAK_END_DROPPED_LSB]                       = hd_drop;
+    end_word[STREAK_END_COUNT_LSB +: STREAK_END_COUNT_W]   = hd_count;
+  end
 
   always @(*) begin
     done_d      = done_q;
@@ -315,7 +330,7 @@ module streak_finder #(
       out_valid_d = 1'b1;
       out_user_d  = first_q;
       if (rem != {COLORS{1'b0}}) begin
-        out_data_d = {pick_color, hd_y, pick_xs, pick_xe};
+        out_data_d = record_word;
         out_last_d = 1'b0;
         first_d    = 1'b0;
         done_d     = done_q | pick;
@@ -324,7 +339,7 @@ module streak_finder #(
           done_d = {COLORS{1'b0}};
         end
       end else begin
-        out_data_d = {hd_drop, 7'd0, hd_count};
+        out_data_d = end_word;
         out_last_d = 1'b1;
         first_d    = 1'b1;
         ev_pop     = 1'b1;
@@ -359,9 +374,6 @@ module streak_finder #(
   assign m_axis_tvalid = out_valid_q;
   assign m_axis_tlast  = out_last_q;
   assign m_axis_tuser  = out_user_q;
-  assign frame_err_o   = err_q;
-  assign overflow_o    = ovf_q;
-  assign dropped_o     = dropped_q;
 
 endmodule
 

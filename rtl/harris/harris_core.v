@@ -12,36 +12,37 @@ module harris_core #(
   parameter integer STRENGTH_EN     = 1,   // 1: produce the strength image stream
   parameter integer FIFO_DEPTH_LOG2 = 4    // log2 of each output FIFO's depth, 2..10
 ) (
-  input  wire        clk,
-  input  wire        rst,
+  input  wire                         clk,
+  input  wire                         rst,
 
-  input  wire [7:0]  s_axis_tdata,
-  input  wire        s_axis_tvalid,
-  output wire        s_axis_tready,
-  input  wire        s_axis_tlast,
-  input  wire        s_axis_tuser,
+  input  wire [7:0]                   s_axis_tdata,
+  input  wire                         s_axis_tvalid,
+  output wire                         s_axis_tready,
+  input  wire                         s_axis_tlast,
+  input  wire                         s_axis_tuser,
 
-  output wire [31:0] m_axis_feat_tdata,     // {strength[12:0], x[9:0], y[8:0]}, or the marker {13'd0, count[18:0]}
-  output wire        m_axis_feat_tvalid,
-  input  wire        m_axis_feat_tready,
-  output wire        m_axis_feat_tlast,     // end-of-frame marker
-  output wire        m_axis_feat_tuser,     // first word of a frame
+  output wire [HARRIS_FEAT_W-1:0]     m_axis_feat_tdata,      // {strength, x, y}, or the marker {0, count} (HARRIS_FEAT_*)
+  output wire                         m_axis_feat_tvalid,
+  input  wire                         m_axis_feat_tready,
+  output wire                         m_axis_feat_tlast,      // end-of-frame marker
+  output wire                         m_axis_feat_tuser,      // first word of a frame
 
-  output wire [15:0] m_axis_strength_tdata, // {3'b0, strength}
-  output wire        m_axis_strength_tvalid,
-  input  wire        m_axis_strength_tready,
-  output wire        m_axis_strength_tlast,
-  output wire        m_axis_strength_tuser,
+  output wire [HARRIS_STRENGTH_W-1:0] m_axis_strength_tdata,  // {0, strength} (HARRIS_STRENGTH_*)
+  output wire                         m_axis_strength_tvalid,
+  input  wire                         m_axis_strength_tready,
+  output wire                         m_axis_strength_tlast,
+  output wire                         m_axis_strength_tuser,
 
   // Settings, sampled with each frame's first pixel.
-  input  wire [10:0] width_i,               // frame width, 5..WIDTH
-  input  wire [9:0]  height_i,              // frame height, 5..HEIGHT
-  input  wire [12:0] threshold_i,           // features need strength > threshold_i
-  input  wire        nms_en_i,              // 3x3 non-maximum suppression
-  input  wire        err_clear_i,
-  // Sticky: {bad size, pixel outside a frame, tlast misplaced, frame cut short}
-  output wire [3:0]  frame_err_o
+  input  wire [10:0]                  width_i,                // frame width, 5..WIDTH
+  input  wire [9:0]                   height_i,               // frame height, 5..HEIGHT
+  input  wire [12:0]                  threshold_i,            // features need strength > threshold_i
+  input  wire                         nms_en_i,               // 3x3 non-maximum suppression
+  input  wire                         err_clear_i,            // clears frame_err_o (an error of this cycle stays set)
+  output wire [FRAME_ERR_W-1:0]       frame_err_o             // sticky FRAME_ERR_* flags (docs/framing.md)
 );
+
+  `include "helios_formats.vh"
 
   generate
     if (WIDTH < 5 || WIDTH > 1024) begin : gen_bad_width
@@ -56,9 +57,12 @@ module harris_core #(
     if (FIFO_DEPTH_LOG2 < 2 || FIFO_DEPTH_LOG2 > 10) begin : gen_bad_fifo
       $error("harris_core: FIFO_DEPTH_LOG2 must be in 2..10");
     end
+    if (HARRIS_TAG_X_LSB != 0) begin : gen_bad_tag
+      $error("harris_core: harris_window3x3 reads the column from the low bits of the item tag");
+    end
   endgenerate
 
-  localparam integer TAG_W = 21; // {in_image, y[9:0], x[9:0]} of the item as it entered
+  localparam integer TAG_W = HARRIS_TAG_W; // {in_image, y, x} of the item as it entered
 
   wire feat_full;
   wire str_full;
@@ -67,7 +71,7 @@ module harris_core #(
   // Input framing and flush.
   wire        item_valid;
   wire [7:0]  item_pix;
-  wire [20:0] item_tag;
+  wire [TAG_W-1:0] item_tag;
   wire [9:0]  frame_x_last;
   wire [9:0]  frame_y_last;
   wire [12:0] frame_threshold;
@@ -207,9 +211,7 @@ module harris_core #(
   wire [12:0]      resp_strength;
   wire [TAG_W-1:0] resp_tag;
 
-  harris_response #(
-    .TAG_W(TAG_W)
-  ) u_response (
+  harris_response u_response (
     .clk           (clk),
     .rst           (rst),
     .ce_i          (ce),
@@ -266,8 +268,8 @@ module harris_core #(
 
   // Output stage. The item that entered at raster position i = (tag_x, tag_y) now carries
   // the result for position i - 3W - 3: the three windows each delay by W + 1.
-  wire [9:0] tag_x   = nms_tag[9:0];
-  wire [9:0] tag_y   = nms_tag[19:10];
+  wire [9:0] tag_x   = nms_tag[HARRIS_TAG_X_LSB +: HARRIS_TAG_X_W];
+  wire [9:0] tag_y   = nms_tag[HARRIS_TAG_Y_LSB +: HARRIS_TAG_Y_W];
   wire       live    = (tag_y >= 10'd4) || ((tag_y == 10'd3) && (tag_x >= 10'd3));
   wire       raster0 = (tag_y == 10'd3) && (tag_x == 10'd3);
   wire       step    = ce && nms_valid && live;
@@ -335,12 +337,22 @@ module harris_core #(
     end
   end
 
-  wire [31:0] feat_word = out_last_pix ? {13'd0, count_q} : {nms_strength, out_x, out_y[8:0]};
+  reg [HARRIS_FEAT_W-1:0] feat_word;
+  always @(*) begin
+    feat_word = {HARRIS_FEAT_W{1'b0}};
+    if (out_last_pix) begin
+      feat_word[HARRIS_MARKER_COUNT_LSB +: HARRIS_MARKER_COUNT_W] = count_q;
+    end else begin
+      feat_word[HARRIS_FEAT_S_LSB +: HARRIS_FEAT_S_W] = nms_strength;
+      feat_word[HARRIS_FEAT_X_LSB +: HARRIS_FEAT_X_W] = out_x;
+      feat_word[HARRIS_FEAT_Y_LSB +: HARRIS_FEAT_Y_W] = out_y[HARRIS_FEAT_Y_W-1:0];
+    end
+  end
 
   wire feat_empty;
 
   sync_fifo #(
-    .DATA_W    (34),
+    .DATA_W    (HARRIS_FEAT_W + 2),
     .DEPTH_LOG2(FIFO_DEPTH_LOG2)
   ) u_feat_fifo (
     .clk      (clk),
@@ -358,10 +370,11 @@ module harris_core #(
 
   generate
     if (STRENGTH_EN != 0) begin : gen_strength
-      wire str_empty;
+      wire                       str_empty;
+      wire [HARRIS_STRENGTH_S_W-1:0] str_value;
 
       sync_fifo #(
-        .DATA_W    (15),
+        .DATA_W    (HARRIS_STRENGTH_S_W + 2),
         .DEPTH_LOG2(FIFO_DEPTH_LOG2)
       ) u_strength_fifo (
         .clk      (clk),
@@ -369,14 +382,20 @@ module harris_core #(
         .wr_en_i  (str_push),
         .wr_data_i({raster0, out_eol, nms_strength}),
         .rd_en_i  (m_axis_strength_tready),
-        .rd_data_o({m_axis_strength_tuser, m_axis_strength_tlast, m_axis_strength_tdata[12:0]}),
+        .rd_data_o({m_axis_strength_tuser, m_axis_strength_tlast, str_value}),
         .empty_o  (str_empty),
         .full_o   (str_full),
         .level_o  ()
       );
 
-      assign m_axis_strength_tdata[15:13] = 3'b000;
-      assign m_axis_strength_tvalid       = !str_empty;
+      reg [HARRIS_STRENGTH_W-1:0] str_word;
+      always @(*) begin
+        str_word = {HARRIS_STRENGTH_W{1'b0}};
+        str_word[HARRIS_STRENGTH_S_LSB +: HARRIS_STRENGTH_S_W] = str_value;
+      end
+
+      assign m_axis_strength_tdata  = str_word;
+      assign m_axis_strength_tvalid = !str_empty;
     end else begin : gen_no_strength
       wire unused_strength = ^{str_push, m_axis_strength_tready};
 
@@ -388,7 +407,7 @@ module harris_core #(
     end
   endgenerate
 
-  wire unused_tag = ^{out_y[9], nms_tag[20]};
+  wire unused_tag = ^{out_y[9], nms_tag[HARRIS_TAG_IN_LSB]};
 
 endmodule
 

@@ -8,27 +8,23 @@
 // from the item's tag: a response leaves this stage for raster position i - 2W - 2 when the
 // item at position i = (x, y) entered the core, so the centre is inside the border exactly
 // when x >= 4, y >= 4 and the item was still inside the image (not a flush item).
-module harris_response #(
-  parameter integer TAG_W = 21 // {in_image, y[9:0], x[9:0]} of the item that entered the core
-) (
-  input  wire             clk,
-  input  wire             rst,
-  input  wire             ce_i,
-  input  wire             in_valid_i,
-  input  wire [16:0]      in_sxx_i,
-  input  wire [16:0]      in_syy_i,
-  input  wire [17:0]      in_sxy_i,    // signed
-  input  wire [TAG_W-1:0] in_tag_i,
-  output wire             out_valid_o,
-  output wire [12:0]      out_strength_o,
-  output wire [TAG_W-1:0] out_tag_o
+module harris_response (
+  input  wire                    clk,
+  input  wire                    rst,
+  input  wire                    ce_i,
+  input  wire                    in_valid_i,
+  input  wire [16:0]             in_sxx_i,
+  input  wire [16:0]             in_syy_i,
+  input  wire [17:0]             in_sxy_i,       // signed
+  input  wire [HARRIS_TAG_W-1:0] in_tag_i,       // {in_image, y, x} of the item that entered the core
+  output wire                    out_valid_o,
+  output wire [12:0]             out_strength_o,
+  output wire [HARRIS_TAG_W-1:0] out_tag_o
 );
 
-  generate
-    if (TAG_W != 21) begin : gen_bad_tag
-      $error("harris_response: the tag must be {in_image, y[9:0], x[9:0]}");
-    end
-  endgenerate
+  `include "helios_formats.vh"
+
+  localparam integer TAG_W = HARRIS_TAG_W;
 
   // Stage 1: the three products (three DSP multipliers).
   wire        [11:0] a  = in_sxx_i[16:5];
@@ -77,9 +73,9 @@ module harris_response #(
   reg [12:0]      strength_q;
 
   wire signed [25:0] resp = $signed(det_q) - $signed({4'b0000, ktr_q});
-  wire [9:0] tag_x = s2_tag_q[9:0];
-  wire [9:0] tag_y = s2_tag_q[19:10];
-  wire interior = (tag_x >= 10'd4) && (tag_y >= 10'd4) && s2_tag_q[20];
+  wire [9:0] tag_x = s2_tag_q[HARRIS_TAG_X_LSB +: HARRIS_TAG_X_W];
+  wire [9:0] tag_y = s2_tag_q[HARRIS_TAG_Y_LSB +: HARRIS_TAG_Y_W];
+  wire interior = (tag_x >= 10'd4) && (tag_y >= 10'd4) && s2_tag_q[HARRIS_TAG_IN_LSB];
 
   always @(posedge clk) begin
     if (ce_i) begin

@@ -44,11 +44,11 @@ inline std::vector<WordFrame> split_frames(const std::vector<Beat>& beats) {
 
 // The received stream must be the golden one with whole words left out, every end-of-frame word
 // present with the golden count, its drop bit set exactly when its frame lost records, tuser on
-// each frame's first word, and dropped_o equal to the number of words left out. (Tests that
+// each frame's first word, and overflow_count equal to the number of words left out. (Tests that
 // call this never stall a whole frame, so no end of frame may be lost.)
 inline ::testing::AssertionResult lossy_stream_ok(const std::vector<golden::StreakOut>& golden_out,
-                                                  const std::vector<Beat>& got, uint64_t dropped_o,
-                                                  bool overflow_o) {
+                                                  const std::vector<Beat>& got,
+                                                  uint64_t overflow_count, bool overflow_o) {
     std::vector<Beat> want;
     for (const auto& g : golden_out) want.push_back(Beat{g.data, g.last, g.user});
     const std::vector<WordFrame> wf = split_frames(want), gf = split_frames(got);
@@ -77,9 +77,9 @@ inline ::testing::AssertionResult lossy_stream_ok(const std::vector<golden::Stre
             return ::testing::AssertionFailure() << "frame " << f << ": first word without tuser";
         lost += w.records.size() - g.records.size();
     }
-    if (lost != dropped_o)
-        return ::testing::AssertionFailure()
-               << "dropped_o = " << dropped_o << " but " << lost << " records are missing";
+    if (lost != overflow_count)
+        return ::testing::AssertionFailure() << "overflow_count = " << overflow_count << " but "
+                                             << lost << " records are missing";
     if (overflow_o != (lost > 0))
         return ::testing::AssertionFailure()
                << "overflow_o = " << overflow_o << " with " << lost << " missing";

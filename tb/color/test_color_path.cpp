@@ -60,7 +60,7 @@ TEST_P(PathStall, EveryColorPhotographsAndTargetsBitExact) {
     ASSERT_TRUE(b.drain(100000)) << "hang: " << b.scoreboard().summary();
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
     const auto& d = b.sim().dut();
-    EXPECT_EQ(d.dropped_o, 0u);
+    EXPECT_EQ(d.overflow_count_o, 0u);
     EXPECT_EQ(d.overflow_o, 0);
     EXPECT_EQ(d.frame_err_o, 0);
     EXPECT_GT(b.scoreboard().matched(), 1000u);
@@ -105,16 +105,17 @@ TEST_P(PathStall, StripesOverflowIsCounted) {
         ASSERT_TRUE(b.frame(red_cyan_stripes(128 + i, 24), thesis_bounds(), 1'000'000));
     ASSERT_TRUE(b.drain_quiet(50, 1'000'000));
     const auto& d = b.sim().dut();
-    EXPECT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
+    EXPECT_TRUE(
+        lossy_stream_ok(b.model().out(), b.sink().beats(), d.overflow_count_o, d.overflow_o != 0));
     // Two colors produce at most one record per pixel, which the output carries at one per
     // clock: without back-pressure nothing is lost; with a sink that is ready ~60% of the time
     // and a source that never idles, something must be. (Both and Random may or may not lose,
     // depending on how the two stall patterns meet; the stream check above holds either way.)
     if (mode == StallMode::None || mode == StallMode::SourceIdle) {
-        EXPECT_EQ(d.dropped_o, 0u);
+        EXPECT_EQ(d.overflow_count_o, 0u);
     }
     if (mode == StallMode::SinkBackpressure) {
-        EXPECT_GT(d.dropped_o, 0u);
+        EXPECT_GT(d.overflow_count_o, 0u);
     }
 }
 

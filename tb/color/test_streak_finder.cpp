@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "color_scenes.hpp"
+#include "helios/formats/framing.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "streak_bench.hpp"
 #include "streak_check.hpp"
@@ -15,6 +16,7 @@ namespace {
 
 using namespace helios::tb;
 using namespace helios::tb::color;
+namespace fr = helios::formats::framing;
 
 class StreakStall : public ::testing::TestWithParam<StallMode> {};
 
@@ -32,7 +34,7 @@ TEST_P(StreakStall, BlobFramesBitExact) {
         ASSERT_TRUE(b.frame(f, 20 * f.labels.size())) << "source hang";
     ASSERT_TRUE(b.drain(100000)) << "hang: " << b.scoreboard().summary();
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
-    EXPECT_EQ(b.sim().dut().dropped_o, 0u);
+    EXPECT_EQ(b.sim().dut().overflow_count_o, 0u);
     EXPECT_EQ(b.sim().dut().overflow_o, 0);
     EXPECT_EQ(b.sim().dut().frame_err_o, 0);
     EXPECT_GT(b.scoreboard().matched(), 100u);
@@ -49,9 +51,10 @@ TEST_P(StreakStall, CheckerboardOverflowIsCounted) {
     for (int i = 0; i < 3; ++i) ASSERT_TRUE(b.frame(checker_labels(64 + i, 16, 8), 100000));
     ASSERT_TRUE(b.drain_quiet(50, 1000000));
     const auto& d = b.sim().dut();
-    EXPECT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
+    EXPECT_TRUE(
+        lossy_stream_ok(b.model().out(), b.sink().beats(), d.overflow_count_o, d.overflow_o != 0));
     // 8 colors ending a run every other pixel is 4 words per clock: it must overflow.
-    EXPECT_GT(d.dropped_o, 0u);
+    EXPECT_GT(d.overflow_count_o, 0u);
     EXPECT_EQ(d.frame_err_o, 0);
 }
 
@@ -67,7 +70,8 @@ TEST(StreakOverflow, EndOfFrameSurvivesAStallOfAWholeFrame) {
     b.attach_sink();
     ASSERT_TRUE(b.drain_quiet(50, 10000));
     const auto& d = b.sim().dut();
-    EXPECT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
+    EXPECT_TRUE(
+        lossy_stream_ok(b.model().out(), b.sink().beats(), d.overflow_count_o, d.overflow_o != 0));
     ASSERT_FALSE(b.sink().beats().empty());
     EXPECT_TRUE(b.sink().beats().back().last);
     EXPECT_LE(b.sink().received(), 16u * 8u + 1u) << "more words than the FIFO could have held";
@@ -79,12 +83,13 @@ TEST(StreakOverflow, ClearThenExactAgain) {
     ASSERT_TRUE(b.frame(checker_labels(40, 8, 8), 10000));
     ASSERT_TRUE(b.drain_quiet(50, 10000));
     auto& d = b.sim().dut();
-    ASSERT_TRUE(lossy_stream_ok(b.model().out(), b.sink().beats(), d.dropped_o, d.overflow_o != 0));
-    ASSERT_GT(d.dropped_o, 0u);
+    ASSERT_TRUE(
+        lossy_stream_ok(b.model().out(), b.sink().beats(), d.overflow_count_o, d.overflow_o != 0));
+    ASSERT_GT(d.overflow_count_o, 0u);
     d.err_clear_i = 1;
     b.sim().tick();
     d.err_clear_i = 0;
-    EXPECT_EQ(d.dropped_o, 0u);
+    EXPECT_EQ(d.overflow_count_o, 0u);
     EXPECT_EQ(d.overflow_o, 0);
     // A sparse frame afterwards comes out complete.
     const size_t before = b.sink().beats().size();
@@ -98,7 +103,7 @@ TEST(StreakOverflow, ClearThenExactAgain) {
         const auto& w = b.model().out()[golden_before + i];
         EXPECT_EQ(got[i], (Beat{w.data, w.last, w.user})) << "word " << i;
     }
-    EXPECT_EQ(d.dropped_o, 0u);
+    EXPECT_EQ(d.overflow_count_o, 0u);
 }
 
 class StreakFraming : public ::testing::TestWithParam<StallMode> {};
@@ -128,10 +133,10 @@ TEST_P(StreakFraming, BrokenStreamsFollowTheSpec) {
                     h);
     for (int i = 0; i < w * h; ++i) b.push_beat(0, i % w == w - 1, i == 0, w, h);
     ASSERT_TRUE(b.drain(10000)) << "hang: " << b.scoreboard().summary();
-    EXPECT_EQ(d.dropped_o, 0u);
+    EXPECT_EQ(d.overflow_count_o, 0u);
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
     EXPECT_EQ(d.frame_err_o, b.model().frame_err());
-    EXPECT_EQ(b.model().frame_err(), 0x7u);
+    EXPECT_EQ(b.model().frame_err(), fr::kErrSofLate | fr::kErrEolEarly | fr::kErrSofEarly);
     d.err_clear_i = 1;
     b.sim().tick();
     d.err_clear_i = 0;
@@ -141,6 +146,29 @@ TEST_P(StreakFraming, BrokenStreamsFollowTheSpec) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, StreakFraming, ::testing::ValuesIn(all_stall_modes()),
                          helios::tb::gtest::StallModeName{});
+
+// docs/framing.md section 2: an error raised in the cycle err_clear_i is high stays set, the
+// older ones go.
+TEST(StreakFraming, ClearInTheCycleOfANewErrorKeepsTheNewOne) {
+    StreakBench b({}, 4);
+    auto& d = b.sim().dut();
+    d.width_i = 10;
+    d.height_i = 4;
+    b.push_beat(0, false, false, 10, 4);  // outside a frame
+    ASSERT_TRUE(b.drain(100));
+    ASSERT_EQ(d.frame_err_o, fr::kErrSofLate);
+    // The source is idle: drive one beat by hand, a tuser with tlast and an illegal width,
+    // in the cycle of the clear.
+    d.s_axis_tvalid = 1;
+    d.s_axis_tuser = 1;
+    d.s_axis_tlast = 1;
+    d.s_axis_tdata = 0;
+    d.width_i = 1;
+    d.err_clear_i = 1;
+    b.sim().tick();
+    d.err_clear_i = 0;
+    EXPECT_EQ(d.frame_err_o, fr::kErrEolEarly | fr::kErrSize);
+}
 
 TEST(StreakFraming, BadSizeUsesTheMaximum) {
     StreakBench b({}, 3);
@@ -152,8 +180,8 @@ TEST(StreakFraming, BadSizeUsesTheMaximum) {
         b.push_beat(f.labels[static_cast<size_t>(i)], i % 640 == 639, i == 0, 1, 480);
     ASSERT_TRUE(b.drain(2000000)) << b.scoreboard().summary();
     HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
-    EXPECT_EQ(d.frame_err_o, 0x8);
-    EXPECT_EQ(b.model().frame_err(), 0x8u);
+    EXPECT_EQ(d.frame_err_o, fr::kErrSize);
+    EXPECT_EQ(b.model().frame_err(), fr::kErrSize);
 }
 
 TEST(StreakCycles, RecordTwoCyclesAfterItsPixelAndOnePixelPerClock) {

@@ -12,6 +12,7 @@
 #include "Vharris_core.h"
 #include "Vharris_core_17x9.h"
 #include "harris_bench.hpp"
+#include "helios/formats/framing.hpp"
 #include "helios/golden/harris.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/test_images.hpp"
@@ -26,6 +27,7 @@ using helios::tb::make_stall;
 using helios::tb::seed_from_env;
 using helios::tb::StallMode;
 using namespace helios::tb::images;
+namespace fr = helios::formats::framing;
 
 // Generous: the slowest stall mode stays below four cycles per input beat.
 uint64_t cycle_budget(uint64_t beats) {
@@ -227,8 +229,9 @@ TEST_P(HarrisBadStream, GarbageNeverHangsAndResynchronises) {
         << "hang: " << bench.summary();
     HELIOS_ASSERT_SCOREBOARD(bench.feature_scoreboard());
     HELIOS_ASSERT_SCOREBOARD(bench.strength_scoreboard());
-    // Cut frames, misplaced tlast and beats outside a frame were all seen.
-    EXPECT_EQ(bench.dut().frame_err_o, 0x7);
+    // Cut frames, tlast early and late, and beats outside a frame were all seen.
+    EXPECT_EQ(bench.dut().frame_err_o,
+              fr::kErrSofEarly | fr::kErrEolEarly | fr::kErrEolLate | fr::kErrSofLate);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, HarrisBadStream, ::testing::ValuesIn(helios::tb::all_stall_modes()),
@@ -238,36 +241,41 @@ INSTANTIATE_TEST_SUITE_P(Modes, HarrisBadStream, ::testing::ValuesIn(helios::tb:
 TEST(HarrisErrors, EachFlagAndClear) {
     const int w = 17, h = 9;
     const cv::Mat crop = load_vector("aero1_crop_17x9.png");
+    enum class Fault { Cut, Tlast, Outside, Size };
     struct Case {
         const char* name;
-        uint8_t flag;
+        Fault fault;
+        uint8_t flags;
     };
-    for (const Case c :
-         {Case{"cut", 0x1}, Case{"tlast", 0x2}, Case{"outside", 0x4}, Case{"size", 0x8}}) {
+    for (const Case c : {Case{"cut", Fault::Cut, fr::kErrSofEarly},
+                         Case{"tlast", Fault::Tlast, fr::kErrEolEarly | fr::kErrEolLate},
+                         Case{"outside", Fault::Outside, fr::kErrSofLate},
+                         Case{"size", Fault::Size, fr::kErrSize}}) {
         SCOPED_TRACE(c.name);
         HarrisBench<Vharris_core_17x9> bench;
         std::vector<Beat> beats;
-        if (c.flag == 0x4) beats.push_back({1, false, false});
-        if (c.flag == 0x1) {
+        if (c.fault == Fault::Outside) beats.push_back({1, false, false});
+        if (c.fault == Fault::Cut) {
             beats.push_back({5, false, true});
             beats.push_back({6, false, false});
         }
         for (int i = 0; i < w * h; ++i) {
             const bool eol = (i % w) == w - 1;
-            beats.push_back({crop.data[i], c.flag == 0x2 ? (i == 3) : eol, i == 0});
+            // Fault::Tlast: tlast early at x = 3 and late (missing) at every row end.
+            beats.push_back({crop.data[i], c.fault == Fault::Tlast ? (i == 3) : eol, i == 0});
         }
         for (const Beat& b : beats) bench.push_beat(b);
         const auto frames = frames_from_stream(beats, w, h);
         for (const cv::Mat& f : frames) {
             // A size outside 5..17 x 5..9 is processed as the build's 17x9.
-            bench.add_settings(c.flag == 0x8 ? HarrisSettings{18, 9, 0, false}
-                                             : HarrisSettings{w, h, 0, false});
+            bench.add_settings(c.fault == Fault::Size ? HarrisSettings{18, 9, 0, false}
+                                                      : HarrisSettings{w, h, 0, false});
             bench.expect(helios::golden::harris(f, {w, h, 0, false}));
         }
         ASSERT_TRUE(bench.run(cycle_budget(4 * w * h))) << bench.summary();
         HELIOS_EXPECT_SCOREBOARD(bench.feature_scoreboard());
         HELIOS_EXPECT_SCOREBOARD(bench.strength_scoreboard());
-        EXPECT_EQ(bench.dut().frame_err_o, c.flag);
+        EXPECT_EQ(bench.dut().frame_err_o, c.flags);
         bench.dut().err_clear_i = 1;
         bench.sim().tick();
         bench.dut().err_clear_i = 0;

@@ -5,7 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "helios/formats/framing.hpp"
+
 namespace helios::golden {
+
+namespace fr = helios::formats::framing;
 
 std::vector<Streak> find_streaks(const std::vector<uint8_t>& labels, int width, int height,
                                  int colors) {
@@ -51,14 +55,14 @@ void StreakFinderModel::beat(uint8_t label, bool last, bool user, int width, int
     if (user) {
         if (in_frame_) {
             // Cut short: close what is open at the previous pixel, then the frame's end.
-            err_ |= 1u;
+            err_ |= fr::kErrSofEarly;
             for (int c = 0; c < colors_; ++c)
                 if (open_[static_cast<size_t>(c)]) emit_record(c, x_ - 1);
             end_frame();
         }
         start_frame(width, height);
     } else if (!in_frame_) {
-        err_ |= 4u;
+        err_ |= fr::kErrSofLate;
         return;
     }
     pixel(label, last);
@@ -66,7 +70,7 @@ void StreakFinderModel::beat(uint8_t label, bool last, bool user, int width, int
 
 void StreakFinderModel::start_frame(int width, int height) {
     const bool ok = width >= 2 && width <= max_w_ && height >= 1 && height <= max_h_;
-    if (!ok) err_ |= 8u;
+    if (!ok) err_ |= fr::kErrSize;
     w_ = ok ? width : max_w_;
     h_ = ok ? height : max_h_;
     x_ = 0;
@@ -78,7 +82,8 @@ void StreakFinderModel::start_frame(int width, int height) {
 
 void StreakFinderModel::pixel(uint8_t label, bool last) {
     const bool eol = x_ == w_ - 1;
-    if (last != eol) err_ |= 2u;
+    if (last && !eol) err_ |= fr::kErrEolEarly;
+    if (!last && eol) err_ |= fr::kErrEolLate;
     for (int c = 0; c < colors_; ++c) {
         const size_t i = static_cast<size_t>(c);
         const bool on = (label >> c) & 1;

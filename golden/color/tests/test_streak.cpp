@@ -6,9 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include "helios/formats/framing.hpp"
 #include "helios/golden/streak.hpp"
 
 namespace {
+
+namespace fr = helios::formats::framing;
 
 using helios::golden::Streak;
 using helios::golden::StreakFinderModel;
@@ -100,20 +103,20 @@ TEST(GoldenStreak, CutFrameClosesRunsAndEnds) {
         {helios::formats::color::pack_streak({0, 0, 1, 2}), false, true},
         {helios::formats::color::frame_end(1, false), true, false}};
     EXPECT_EQ(m.out(), want);
-    EXPECT_EQ(m.frame_err(), 1u);
+    EXPECT_EQ(m.frame_err(), fr::kErrSofEarly);
     EXPECT_TRUE(m.in_frame());
 }
 
 TEST(GoldenStreak, ErrorsOutsideFrameTlastAndSize) {
     StreakFinderModel m(1, 16, 8);
     m.beat(1, false, false, 8, 4);  // outside a frame: ignored
-    EXPECT_EQ(m.frame_err(), 4u);
+    EXPECT_EQ(m.frame_err(), fr::kErrSofLate);
     EXPECT_TRUE(m.out().empty());
     m.beat(1, true, true, 8, 4);  // tlast on x = 0 of a width-8 frame
-    EXPECT_EQ(m.frame_err(), 6u);
+    EXPECT_EQ(m.frame_err(), fr::kErrSofLate | fr::kErrEolEarly);
     StreakFinderModel big(1, 16, 8);
     big.beat(0, false, true, 17, 4);  // too wide: uses 16 x 8
-    EXPECT_EQ(big.frame_err(), 8u);
+    EXPECT_EQ(big.frame_err(), fr::kErrSize);
     for (int i = 1; i < 16 * 8; ++i) big.beat(0, (i % 16) == 15, false, 0, 0);
     ASSERT_EQ(big.out().size(), 1u);
     EXPECT_TRUE(big.out()[0].last);

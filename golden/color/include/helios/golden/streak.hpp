@@ -36,7 +36,7 @@ public:
     void beat(uint8_t label, bool last, bool user, int width, int height);
 
     const std::vector<StreakOut>& out() const { return out_; }
-    // {bad size, pixel outside a frame, tlast misplaced, frame cut short}, sticky.
+    // Sticky helios::formats::framing::kErr* flags (docs/framing.md).
     unsigned frame_err() const { return err_; }
     bool in_frame() const { return in_frame_; }
 
