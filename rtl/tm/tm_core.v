@@ -15,49 +15,50 @@ module tm_core #(
   parameter integer MAX_W          = 640, // fallback image width for an illegal width_i, 8..1024
   parameter integer MAX_H          = 480  // fallback image height, 8..512
 ) (
-  input  wire        clk,
-  input  wire        rst,
+  input  wire                         clk,
+  input  wire                         rst,
 
-  input  wire [7:0]  s_axis_pix_tdata,     // gray pixels, raster order
-  input  wire        s_axis_pix_tvalid,
-  output wire        s_axis_pix_tready,
-  input  wire        s_axis_pix_tlast,     // not used (the size comes from width_i/height_i)
-  input  wire        s_axis_pix_tuser,     // first pixel of a frame
+  input  wire [7:0]                   s_axis_pix_tdata,   // gray pixels, raster order
+  input  wire                         s_axis_pix_tvalid,
+  output wire                         s_axis_pix_tready,
+  input  wire                         s_axis_pix_tlast,   // checked, not used (the size comes from width_i/height_i)
+  input  wire                         s_axis_pix_tuser,   // first pixel of a frame
 
-  input  wire [31:0] s_axis_feat_tdata,    // Harris feature word, or its end-of-frame marker
-  input  wire        s_axis_feat_tvalid,
-  output wire        s_axis_feat_tready,   // always 1
-  input  wire        s_axis_feat_tlast,
-  input  wire        s_axis_feat_tuser,
+  input  wire [HARRIS_FEAT_W-1:0]     s_axis_feat_tdata,  // Harris feature word, or its end-of-frame marker
+  input  wire                         s_axis_feat_tvalid,
+  output wire                         s_axis_feat_tready, // always 1
+  input  wire                         s_axis_feat_tlast,
+  input  wire                         s_axis_feat_tuser,
 
-  output wire [63:0] m_axis_pair_tdata,    // three beats per pair, then the marker (docs/tm.md 3)
-  output wire        m_axis_pair_tvalid,
-  input  wire        m_axis_pair_tready,
-  output wire        m_axis_pair_tlast,    // end-of-frame marker
-  output wire        m_axis_pair_tuser,    // first beat of a frame's list
+  output wire [TM_BEAT_W-1:0]         m_axis_pair_tdata,  // three beats per pair, then the marker (TM_PAIR_*, TM_MARKER_*)
+  output wire                         m_axis_pair_tvalid,
+  input  wire                         m_axis_pair_tready,
+  output wire                         m_axis_pair_tlast,  // end-of-frame marker
+  output wire                         m_axis_pair_tuser,  // first beat of a frame's list
 
   // External SRAM, 32-bit words: a read sampled at edge c returns for edge c + SRAM_LAT.
-  output wire        sram_rd_o,
-  output wire        sram_wr_o,
-  output wire [19:0] sram_addr_o,
-  output wire [31:0] sram_wdata_o,
-  input  wire [31:0] sram_rdata_i,
+  output wire                         sram_rd_o,
+  output wire                         sram_wr_o,
+  output wire [19:0]                  sram_addr_o,
+  output wire [31:0]                  sram_wdata_o,
+  input  wire [31:0]                  sram_rdata_i,
 
-  input  wire [10:0] width_i,              // image size, sampled with its first pixel
-  input  wire [9:0]  height_i,
-  input  wire [10:0] search_dx_i,          // signed offset of the search centre, per feature
-  input  wire [9:0]  search_dy_i,
-  input  wire        err_clear_i,
-  output wire        done_o,               // interrupt: a frame's list has left
-  output wire [18:0] done_pairs_o,
-  output wire        overflow_o,           // sticky: features lost to a full FIFO
-  output wire [15:0] overflow_count_o,
-  // Sticky: {marker lost, tuser inside a frame, pixel outside a frame, illegal size}
-  output wire [3:0]  err_o
+  input  wire [10:0]                  width_i,            // image size, sampled with its first pixel
+  input  wire [9:0]                   height_i,
+  input  wire [10:0]                  search_dx_i,        // signed offset of the search centre, per feature
+  input  wire [9:0]                   search_dy_i,
+  input  wire                         err_clear_i,        // clears frame_err_o, overflow_*, marker_lost_o (an error of this cycle stays set)
+  output wire                         done_o,             // interrupt: a frame's list has left
+  output wire [TM_MARKER_PAIRS_W-1:0] done_pairs_o,
+  output wire [FRAME_ERR_W-1:0]       frame_err_o,        // sticky FRAME_ERR_* flags of the pixel stream (docs/framing.md)
+  output wire                         overflow_o,         // sticky: features lost to a full FIFO
+  output wire [OVERFLOW_COUNT_W-1:0]  overflow_count_o,   // features lost (saturating)
+  output wire                         marker_lost_o       // sticky: an end-of-frame marker was lost to a full FIFO
 );
 
-  localparam integer META_W = 38;
-  localparam integer RES_W  = 125 + META_W;
+  `include "helios_formats.vh"
+
+  localparam integer RES_W = TM_PE_RES_W;
 
   generate
     if (P < 1 || P > 8) begin : gen_bad_p
@@ -82,7 +83,6 @@ module tm_core #(
   wire [8:0]  tr_y;
   wire [7:0]  tr_k;
   wire [19:0] tr_addr;
-  wire [3:0]  am_err;
 
   tm_addr_mgr #(
     .MAX_W(MAX_W),
@@ -114,21 +114,21 @@ module tm_core #(
     .tr_k_i       (tr_k),
     .tr_addr_o    (tr_addr),
     .err_clear_i  (err_clear_i),
-    .err_o        (am_err)
+    .frame_err_o  (frame_err_o)
   );
 
   // SRAM controller.
   wire        rd_valid;
   wire        rd_ready;
   wire [19:0] rd_addr;
-  wire [13:0] rd_tag;
-  wire        ret_valid;
-  wire [31:0] ret_data;
-  wire [13:0] ret_tag;
+  wire [TM_TAG_W-1:0] rd_tag;
+  wire                ret_valid;
+  wire [31:0]         ret_data;
+  wire [TM_TAG_W-1:0] ret_tag;
 
   tm_sram_ctrl #(
     .ADDR_W  (20),
-    .TAG_W   (14),
+    .TAG_W   (TM_TAG_W),
     .SRAM_LAT(SRAM_LAT)
   ) u_sram_ctrl (
     .clk         (clk),
@@ -158,7 +158,7 @@ module tm_core #(
   wire [5:0]         pe_cfg_u_hi;
   wire [4:0]         pe_cfg_v_lo;
   wire [4:0]         pe_cfg_v_hi;
-  wire [META_W-1:0]  pe_cfg_meta;
+  wire [TM_PE_META_W-1:0] pe_cfg_meta;
   wire [P-1:0]       pe_ld_valid;
   wire               pe_ld_tmpl;
   wire [4:0]         pe_ld_row;
@@ -169,14 +169,11 @@ module tm_core #(
   wire [P-1:0]       pe_res_valid;
   wire [P-1:0]       pe_res_ready;
   wire [P*RES_W-1:0] pe_res;
-  wire               marker_lost;
 
   tm_dispatcher #(
     .P             (P),
     .FEAT_FIFO_LOG2(FEAT_FIFO_LOG2),
-    .OUT_FIFO_LOG2 (OUT_FIFO_LOG2),
-    .META_W        (META_W),
-    .RES_W         (RES_W)
+    .OUT_FIFO_LOG2 (OUT_FIFO_LOG2)
   ) u_dispatcher (
     .clk               (clk),
     .rst               (rst),
@@ -233,15 +230,13 @@ module tm_core #(
     .done_pairs_o      (done_pairs_o),
     .overflow_o        (overflow_o),
     .overflow_count_o  (overflow_count_o),
-    .marker_lost_o     (marker_lost)
+    .marker_lost_o     (marker_lost_o)
   );
 
   genvar gp;
   generate
     for (gp = 0; gp < P; gp = gp + 1) begin : gen_pe
-      tm_pe #(
-        .META_W(META_W)
-      ) u_pe (
+      tm_pe u_pe (
         .clk            (clk),
         .rst            (rst),
         .cfg_valid_i    (pe_cfg_valid[gp]),
@@ -260,19 +255,16 @@ module tm_core #(
         .idle_o         (pe_idle[gp]),
         .res_valid_o    (pe_res_valid[gp]),
         .res_ready_i    (pe_res_ready[gp]),
-        .res_u_o        (pe_res[RES_W*gp + 157 +: 6]),
-        .res_v_o        (pe_res[RES_W*gp + 152 +: 5]),
-        .res_ssd_o      (pe_res[RES_W*gp + 130 +: 22]),
-        .res_nbr_o      (pe_res[RES_W*gp + 42 +: 88]),
-        .res_nbr_valid_o(pe_res[RES_W*gp + 38 +: 4]),
-        .res_meta_o     (pe_res[RES_W*gp +: META_W])
+        .res_u_o        (pe_res[RES_W*gp + TM_PE_RES_U_LSB +: TM_PE_RES_U_W]),
+        .res_v_o        (pe_res[RES_W*gp + TM_PE_RES_V_LSB +: TM_PE_RES_V_W]),
+        .res_ssd_o      (pe_res[RES_W*gp + TM_PE_RES_SSD_LSB +: TM_PE_RES_SSD_W]),
+        .res_nbr_o      (pe_res[RES_W*gp + TM_PE_RES_NBR_LSB +: TM_PE_RES_NBR_W]),
+        .res_nbr_valid_o(pe_res[RES_W*gp + TM_PE_RES_NBRV_LSB +: TM_PE_RES_NBRV_W]),
+        .res_meta_o     (pe_res[RES_W*gp + TM_PE_RES_META_LSB +: TM_PE_RES_META_W])
       );
     end
   endgenerate
 
-  assign err_o = {marker_lost, am_err[2:0]};
-
-  wire unused_err = am_err[3];
 
 endmodule
 

@@ -9,39 +9,41 @@
 // the first 7 columns of a band only filling the window. Every window's SSD is also written
 // to a small RAM, so the four neighbours of the minimum (for sub-pixel fitting) are four reads
 // once the scan is over, instead of a second pass.
-module tm_pe #(
-  parameter integer META_W = 38 // bits of the dispatcher's tag carried with the job to its result
-) (
-  input  wire              clk,
-  input  wire              rst,
+module tm_pe (
+  input  wire                        clk,
+  input  wire                        rst,
 
   // Job set-up, accepted only while idle_o.
-  input  wire              cfg_valid_i,
-  input  wire [1:0]        cfg_off_i,      // template's first pixel is this byte of its first word
-  input  wire [5:0]        cfg_u_lo_i,     // valid windows u_lo..u_hi (0..56), v_lo..v_hi (0..24)
-  input  wire [5:0]        cfg_u_hi_i,
-  input  wire [4:0]        cfg_v_lo_i,
-  input  wire [4:0]        cfg_v_hi_i,
-  input  wire [META_W-1:0] cfg_meta_i,
+  input  wire                        cfg_valid_i,
+  input  wire [1:0]                  cfg_off_i,       // template's first pixel is this byte of its first word
+  input  wire [5:0]                  cfg_u_lo_i,      // valid windows u_lo..u_hi (0..56), v_lo..v_hi (0..24)
+  input  wire [5:0]                  cfg_u_hi_i,
+  input  wire [4:0]                  cfg_v_lo_i,
+  input  wire [4:0]                  cfg_v_hi_i,
+  input  wire [TM_PE_META_W-1:0]     cfg_meta_i,      // the dispatcher's tag, returned with the result
 
   // Words of the job's template (rows 0..7, words 0..2) and search area (rows 0..31, words 0..15).
-  input  wire              ld_valid_i,
-  input  wire              ld_tmpl_i,
-  input  wire [4:0]        ld_row_i,
-  input  wire [3:0]        ld_word_i,
-  input  wire [31:0]       ld_data_i,
-  input  wire              start_i,        // all words are in: scan
+  input  wire                        ld_valid_i,
+  input  wire                        ld_tmpl_i,
+  input  wire [4:0]                  ld_row_i,
+  input  wire [3:0]                  ld_word_i,
+  input  wire [31:0]                 ld_data_i,
+  input  wire                        start_i,         // all words are in: scan
 
-  output wire              idle_o,
-  output wire              res_valid_o,
-  input  wire              res_ready_i,
-  output wire [5:0]        res_u_o,
-  output wire [4:0]        res_v_o,
-  output wire [21:0]       res_ssd_o,
-  output wire [87:0]       res_nbr_o,      // {left, right, up, down}, 0 where not valid
-  output wire [3:0]        res_nbr_valid_o,// bit 0 left, 1 right, 2 up, 3 down
-  output wire [META_W-1:0] res_meta_o
+  output wire                        idle_o,
+  output wire                        res_valid_o,
+  input  wire                        res_ready_i,
+  output wire [TM_PE_RES_U_W-1:0]    res_u_o,
+  output wire [TM_PE_RES_V_W-1:0]    res_v_o,
+  output wire [TM_PE_RES_SSD_W-1:0]  res_ssd_o,
+  output wire [TM_PE_RES_NBR_W-1:0]  res_nbr_o,       // {left, right, up, down} (TM_PE_NBR_*), 0 where not valid
+  output wire [TM_PE_RES_NBRV_W-1:0] res_nbr_valid_o, // bit 0 left, 1 right, 2 up, 3 down
+  output wire [TM_PE_META_W-1:0]     res_meta_o
 );
+
+  `include "helios_formats.vh"
+
+  localparam integer META_W = TM_PE_META_W; // opaque here: carried from the job to its result
 
   localparam [2:0] S_IDLE  = 3'd0; // free for a job
   localparam [2:0] S_LOAD  = 3'd1; // configured, words arriving
@@ -107,7 +109,8 @@ module tm_pe #(
         nbr_d = nbr_q + 3'd1;
         if (nbr_q == 3'd4) state_d = S_DONE;
       end
-      default: if (res_ready_i) state_d = S_IDLE; // S_DONE
+      S_DONE: if (res_ready_i) state_d = S_IDLE;
+      default: state_d = S_IDLE;
     endcase
   end
 
@@ -308,10 +311,10 @@ module tm_pe #(
   always @(posedge clk) begin
     if (state_q == S_NBR && nbr_q != 3'd0) begin
       case (nbr_prev[1:0])
-        2'd0:    nbr_ssd_q[87:66] <= nbr_ok[0] ? ssd_rd : 22'd0;
-        2'd1:    nbr_ssd_q[65:44] <= nbr_ok[1] ? ssd_rd : 22'd0;
-        2'd2:    nbr_ssd_q[43:22] <= nbr_ok[2] ? ssd_rd : 22'd0;
-        default: nbr_ssd_q[21:0]  <= nbr_ok[3] ? ssd_rd : 22'd0;
+        2'd0:    nbr_ssd_q[TM_PE_NBR_LEFT_LSB +: TM_PE_NBR_LEFT_W]   <= nbr_ok[0] ? ssd_rd : 22'd0;
+        2'd1:    nbr_ssd_q[TM_PE_NBR_RIGHT_LSB +: TM_PE_NBR_RIGHT_W] <= nbr_ok[1] ? ssd_rd : 22'd0;
+        2'd2:    nbr_ssd_q[TM_PE_NBR_UP_LSB +: TM_PE_NBR_UP_W]       <= nbr_ok[2] ? ssd_rd : 22'd0;
+        default: nbr_ssd_q[TM_PE_NBR_DOWN_LSB +: TM_PE_NBR_DOWN_W]   <= nbr_ok[3] ? ssd_rd : 22'd0;
       endcase
     end
   end

@@ -10,3 +10,7 @@ target_link_libraries(test_tm_rtl PRIVATE helios_tb_tm helios_tb_harris helios_t
     helios_model_Vharris_core helios_model_Vtm_core helios_model_Vtm_core_p1
     helios_model_Vtm_core_p2 helios_model_Vtm_core_p8)
 gtest_discover_tests(test_tm_rtl NO_PRETTY_VALUES PROPERTIES LABELS tm DISCOVERY_TIMEOUT 60)
+
+add_executable(test_tm_geometry test_tm_geometry.cpp)
+target_link_libraries(test_tm_geometry PRIVATE helios_tb_tm helios_tb_gtest helios_model_Vtm_geometry)
+gtest_discover_tests(test_tm_geometry PROPERTIES LABELS tm DISCOVERY_TIMEOUT 60)

@@ -18,6 +18,7 @@
 #include "Vtm_core_p2.h"
 #include "Vtm_core_p8.h"
 #include "harris_bench.hpp"
+#include "helios/formats/framing.hpp"
 #include "helios/golden/tm.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/test_images.hpp"
@@ -38,6 +39,7 @@ using helios::tb::StallMode;
 using helios::tb::TmBench;
 
 using helios::tb::images::noise;
+namespace fr = helios::formats::framing;
 cv::Mat load(const std::string& name) {
     return helios::tb::images::load_vector(name);
 }
@@ -101,7 +103,8 @@ void expect_clean(TmBench<Model>& bench) {
     EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
     EXPECT_TRUE(bench.pair_monitor().ok()) << bench.pair_monitor().error();
     EXPECT_EQ(bench.dut().overflow_o, 0);
-    EXPECT_EQ(bench.dut().err_o, 0);
+    EXPECT_EQ(bench.dut().frame_err_o, 0);
+    EXPECT_EQ(bench.dut().marker_lost_o, 0);
 }
 
 class TmStall : public ::testing::TestWithParam<StallMode> {};
@@ -240,32 +243,39 @@ TEST(TmRobust, FifoOverflowCountedFrameSurvives) {
     HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
     EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
     EXPECT_EQ(bench.dut().overflow_count_o, 25);
-    EXPECT_EQ(bench.dut().err_o, 0);
+    EXPECT_EQ(bench.dut().frame_err_o, 0);
+    EXPECT_EQ(bench.dut().marker_lost_o, 0);
 }
 
-// A garbled pixel stream (pixels before any tuser, a tuser inside a frame) sets sticky error
-// bits but neither hangs the core nor shifts the images; err_clear_i clears them.
+// A garbled pixel stream (pixels before any tuser, a frame cut short by the next tuser) sets
+// sticky error bits but neither hangs the core nor shifts the images: the cut frame counts as
+// complete, so its feature frame is dispatched (its one feature, whose template leaves the
+// image, is dropped) instead of waiting for rows that never come; err_clear_i clears the bits.
 TEST(TmRobust, BadPixelStreamFlaggedNoHang) {
     TmBench<Vtm_core_p1> bench(StallConfig{}, 6, 1);
     const cv::Mat a = load("aero1_crop_61x23.png");
     const cv::Mat b = moved(a, 0, 1, -2, 1);
     for (int i = 0; i < 50; ++i) bench.push_beat({static_cast<uint64_t>(i), false, false});
-    std::vector<uint64_t> px(a.begin<uint8_t>(), a.end<uint8_t>());
-    for (size_t i = 0; i < px.size(); ++i) bench.push_beat({px[i], false, i == 0 || i == 7});
+    // Image 0: seven pixels, then image 1's tuser cuts it.
+    for (int i = 0; i < 7; ++i) bench.push_beat({static_cast<uint64_t>(i), false, i == 0});
     bench.add_image_size(a.size());
+    bench.push_image(a);
     bench.push_image(b);
+    bench.push_features(std::vector<TmFeature>{{1, 1}});
+    bench.expect(helios::golden::TmFrame{{}, 1});
     const std::vector<TmFeature> f = {{10, 10}, {30, 12}, {50, 15}};
     bench.push_features(f);
     bench.expect(tm_match(a, b, f));
     ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
     HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
     EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
-    EXPECT_EQ(bench.dut().err_o, 0b0110);
+    EXPECT_EQ(bench.dut().frame_err_o, fr::kErrSofLate | fr::kErrSofEarly);
+    EXPECT_EQ(bench.dut().marker_lost_o, 0);
     bench.dut().err_clear_i = 1;
     bench.sim().tick();
     bench.dut().err_clear_i = 0;
     bench.sim().tick();
-    EXPECT_EQ(bench.dut().err_o, 0);
+    EXPECT_EQ(bench.dut().frame_err_o, 0);
 }
 
 // ---- Cycle counts (no stalls, both images already in SRAM, so the figures are the

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: Apache-2.0
+// Feature FIFO of the template matcher: buffers Harris feature words and markers, never back-pressures, counts what it loses.
+`default_nettype none
+
+// docs/tm.md section 4. Harris cannot be held up, so s_axis_feat_tready is 1 and a word that
+// finds no room is lost: a feature needs two free entries, because one is kept for the end-of-
+// frame marker so that a flood of features cannot lose the frame's end. Lost features are
+// counted (overflow_counter, docs/framing.md section 4); a lost marker, which desynchronises
+// feature frames from images, is a separate sticky flag.
+module tm_feat_fifo #(
+  parameter integer FEAT_FIFO_LOG2 = 12 // log2 of the depth, 2..16
+) (
+  input  wire                        clk,
+  input  wire                        rst,
+
+  input  wire [HARRIS_FEAT_W-1:0]    s_axis_feat_tdata,  // Harris word {strength, x, y}, or the marker
+  input  wire                        s_axis_feat_tvalid,
+  output wire                        s_axis_feat_tready, // always 1: overflow is counted, not back-pressured
+  input  wire                        s_axis_feat_tlast,  // end-of-frame marker
+  input  wire                        s_axis_feat_tuser,  // not used
+
+  input  wire                        pop_i,              // take the head
+  output wire                        empty_o,
+  output wire                        head_marker_o,      // the head is a frame's marker
+  output wire [HARRIS_FEAT_X_W-1:0]  head_x_o,           // else the head feature's position
+  output wire [HARRIS_FEAT_Y_W-1:0]  head_y_o,
+
+  input  wire                        err_clear_i,
+  output wire                        overflow_o,         // sticky: a feature was lost to a full FIFO
+  output wire [OVERFLOW_COUNT_W-1:0] overflow_count_o,   // features lost (saturating)
+  output wire                        marker_lost_o       // sticky: an end-of-frame marker was lost
+);
+
+  `include "helios_formats.vh"
+
+  generate
+    if (FEAT_FIFO_LOG2 < 2 || FEAT_FIFO_LOG2 > 16) begin : gen_bad_fifo
+      $error("tm_feat_fifo: FEAT_FIFO_LOG2 must be in 2..16");
+    end
+  endgenerate
+
+  localparam integer FDEPTH = 1 << FEAT_FIFO_LOG2;
+  localparam [FEAT_FIFO_LOG2:0] FEAT_ROOM = FDEPTH[FEAT_FIFO_LOG2:0] - 1'b1;
+  // Entry, low to high: y, x, marker.
+  localparam integer E_Y_LSB    = 0;
+  localparam integer E_X_LSB    = E_Y_LSB + HARRIS_FEAT_Y_W;
+  localparam integer E_MARK_LSB = E_X_LSB + HARRIS_FEAT_X_W;
+  localparam integer ENTRY_W    = E_MARK_LSB + 1;
+
+  wire [ENTRY_W-1:0]      head;
+  wire                    full;
+  wire [FEAT_FIFO_LOG2:0] level;
+
+  wire in_marker = s_axis_feat_tvalid && s_axis_feat_tlast;
+  wire in_feat   = s_axis_feat_tvalid && !s_axis_feat_tlast;
+  wire push_feat = in_feat && (level < FEAT_ROOM);
+  wire push_mark = in_marker && !full;
+
+  reg [ENTRY_W-1:0] entry;
+  always @(*) begin
+    entry                              = {ENTRY_W{1'b0}};
+    entry[E_Y_LSB +: HARRIS_FEAT_Y_W]  = s_axis_feat_tdata[HARRIS_FEAT_Y_LSB +: HARRIS_FEAT_Y_W];
+    entry[E_X_LSB +: HARRIS_FEAT_X_W]  = s_axis_feat_tdata[HARRIS_FEAT_X_LSB +: HARRIS_FEAT_X_W];
+    entry[E_MARK_LSB]                  = in_marker;
+  end
+
+  sync_fifo #(
+    .DATA_W    (ENTRY_W),
+    .DEPTH_LOG2(FEAT_FIFO_LOG2)
+  ) u_fifo (
+    .clk      (clk),
+    .rst      (rst),
+    .wr_en_i  (push_feat || push_mark),
+    .wr_data_i(entry),
+    .rd_en_i  (pop_i),
+    .rd_data_o(head),
+    .empty_o  (empty_o),
+    .full_o   (full),
+    .level_o  (level)
+  );
+
+  overflow_counter #(
+    .LOST_W(1)
+  ) u_overflow (
+    .clk       (clk),
+    .rst       (rst),
+    .lost_i    (in_feat && !push_feat),
+    .clear_i   (err_clear_i),
+    .overflow_o(overflow_o),
+    .count_o   (overflow_count_o)
+  );
+
+  // Sticky; a clear in the same cycle as a loss leaves the loss flagged (docs/framing.md).
+  reg marker_lost_q;
+  always @(posedge clk) begin
+    if (rst) begin
+      marker_lost_q <= 1'b0;
+    end else begin
+      marker_lost_q <= (err_clear_i ? 1'b0 : marker_lost_q) | (in_marker && !push_mark);
+    end
+  end
+
+  // The marker's count and the strength are not needed: pairs are counted on the way out.
+  wire unused_in = ^{s_axis_feat_tuser, s_axis_feat_tdata[HARRIS_FEAT_S_LSB +: HARRIS_FEAT_S_W]};
+
+  assign s_axis_feat_tready = 1'b1;
+  assign head_marker_o      = head[E_MARK_LSB];
+  assign head_x_o           = head[E_X_LSB +: HARRIS_FEAT_X_W];
+  assign head_y_o           = head[E_Y_LSB +: HARRIS_FEAT_Y_W];
+  assign marker_lost_o      = marker_lost_q;
+
+endmodule
+
+`default_nettype wire
