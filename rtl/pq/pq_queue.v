@@ -11,9 +11,9 @@
 // costs a 4:1 multiplexer per slot instead of an N:1 compaction network.
 module pq_queue #(
   parameter integer N   = 20, // slots, 1..64
-  parameter integer S_W = 13, // strength bits
-  parameter integer X_W = 10, // x bits
-  parameter integer Y_W = 9   // y bits
+  parameter integer S_W = 13, // strength bits, 1..32
+  parameter integer X_W = 10, // x bits, 1..16
+  parameter integer Y_W = 9   // y bits, 1..16
 ) (
   input  wire                        clk,
   input  wire                        rst,
@@ -27,6 +27,18 @@ module pq_queue #(
 
   localparam integer W      = S_W + X_W + Y_W;
   localparam integer DIST_W = ((X_W > Y_W) ? X_W : Y_W) + 1;
+
+  generate
+    if (N < 1 || N > 64) begin : gen_bad_n
+      $error("pq_queue: N must be in 1..64");
+    end
+    if (S_W < 1 || S_W > 32) begin : gen_bad_s_w
+      $error("pq_queue: S_W must be in 1..32");
+    end
+    if (X_W < 1 || X_W > 16 || Y_W < 1 || Y_W > 16) begin : gen_bad_xy_w
+      $error("pq_queue: X_W and Y_W must be in 1..16");
+    end
+  endgenerate
 
   reg [N-1:0]   slot_v_q, slot_v_d;
   reg [N*W-1:0] slot_q, slot_d;

@@ -10,8 +10,8 @@
 // depends on it combinationally.
 module pq_readout #(
   parameter integer N   = 20, // slots, 1..64
-  parameter integer W   = 32, // word bits
-  parameter integer C_W = 5   // bits of the count in the marker, $clog2(N + 1) .. W
+  parameter integer W   = 32, // word bits, 3..64 (pq_core: S_W + X_W + Y_W)
+  parameter integer C_W = 5   // bits of the count in the marker, $clog2(N + 1) .. W - 1
 ) (
   input  wire           clk,
   input  wire           rst,
@@ -27,6 +27,18 @@ module pq_readout #(
   output wire           m_axis_tlast, // the marker
   output wire           m_axis_tuser  // first word of a list
 );
+
+  generate
+    if (N < 1 || N > 64) begin : gen_bad_n
+      $error("pq_readout: N must be in 1..64");
+    end
+    if (W < 3 || W > 64) begin : gen_bad_w
+      $error("pq_readout: W must be in 3..64");
+    end
+    if (C_W < $clog2(N + 1) || C_W >= W) begin : gen_bad_count
+      $error("pq_readout: C_W must hold 0..N and leave the marker's strength bits (W - C_W >= 1)");
+    end
+  endgenerate
 
   reg [N-1:0]   rb_v_q, rb_v_d;
   reg [N*W-1:0] rb_q;
