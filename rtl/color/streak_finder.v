@@ -179,6 +179,7 @@ module streak_finder #(
     ev_mask    = {COLORS{1'b0}};
     ev_at_x    = {COLORS{1'b0}};
     ev_xs      = xs_q;
+    c          = 0;        // the loop index only runs on some beats; no latch on the others
 
     if (fr_start) begin
       if (fr_cut) begin
