@@ -81,7 +81,7 @@ module helios_regs #(
   input  wire [18:0]         cnt_features_i,
   input  wire                cnt_pair_i,
   input  wire [18:0]         cnt_tm_dropped_i,
-  input  wire [15:0]         tm_overflow_i,    // the cores' own counts, read as they are
+  input  wire [23:0]         tm_overflow_i,    // the cores' own counts, read as they are
   input  wire                cnt_streak_i,
   input  wire [23:0]         streak_dropped_i,
   input  wire                cnt_cam_stall_i,
@@ -443,7 +443,7 @@ module helios_regs #(
         REG_CNT_FEATURES:     rd_data = cnt_features_q;
         REG_CNT_PAIRS:        rd_data = cnt_pairs_q;
         REG_CNT_TM_DROPPED:   rd_data = cnt_tm_dropped_q;
-        REG_CNT_TM_OVERFLOW:  rd_data = {16'd0, tm_overflow_i};
+        REG_CNT_TM_OVERFLOW:  rd_data = {8'd0, tm_overflow_i};
         REG_CNT_STREAKS:      rd_data = cnt_streaks_q;
         REG_CNT_STREAK_DROPPED: rd_data = {8'd0, streak_dropped_i};
         REG_CNT_CAM_STALL:    rd_data = cnt_cam_stall_q;

@@ -295,8 +295,8 @@ localparam [31:0] REG_CNT_TM_DROPPED_COUNT_RST = 32'd0;
 // CNT_TM_OVERFLOW (RO): features lost to the matcher's full FIFO
 localparam integer REG_CNT_TM_OVERFLOW = 'h130;
 localparam integer REG_CNT_TM_OVERFLOW_COUNT_LSB = 0;
-localparam integer REG_CNT_TM_OVERFLOW_COUNT_W = 16;
-localparam [15:0] REG_CNT_TM_OVERFLOW_COUNT_RST = 16'd0;
+localparam integer REG_CNT_TM_OVERFLOW_COUNT_W = 24;
+localparam [23:0] REG_CNT_TM_OVERFLOW_COUNT_RST = 24'd0;
 
 // CNT_STREAKS (RO): streak records into STREAK_DATA
 localparam integer REG_CNT_STREAKS = 'h134;

@@ -116,7 +116,7 @@ module helios_top #(
   wire        cnt_frame;
   wire [18:0] cnt_features;
   wire [18:0] cnt_tm_dropped;
-  wire [15:0] tm_overflow;
+  wire [23:0] tm_overflow;
   wire        cnt_streak;
   wire [23:0] streak_dropped;
   wire        cnt_list_lost;
@@ -378,7 +378,7 @@ module helios_top #(
   // Harris (no strength stream: nothing in the system reads it).
   wire [31:0] feat_data;
   wire        feat_valid, feat_ready, feat_last, feat_user;
-  wire [3:0]  harris_frame_err;
+  wire [FRAME_ERR_W-1:0] harris_frame_err;
 
   harris_core #(
     .WIDTH      (MAX_W),
@@ -410,7 +410,7 @@ module helios_top #(
     .frame_err_o           (harris_frame_err)
   );
 
-  assign err_harris = {1'b0, harris_frame_err};
+  assign err_harris = harris_frame_err;
 
   // The feature word's end-of-frame marker: the count for software and the counters.
   wire feat_hs     = feat_valid && feat_ready;
@@ -522,7 +522,8 @@ module helios_top #(
   wire        aux_wr_valid, aux_wr_ready;
   wire [19:0] aux_wr_addr;
   wire [31:0] aux_wr_data;
-  wire [3:0]  tm_err;
+  wire [FRAME_ERR_W-1:0] tm_frame_err;
+  wire                   tm_marker_lost;
 
   tm_core #(
     .P             (P),
@@ -566,10 +567,11 @@ module helios_top #(
     .done_pairs_o      (),
     .overflow_o        (),
     .overflow_count_o  (tm_overflow),
-    .err_o             (tm_err)
+    .frame_err_o       (tm_frame_err),
+    .marker_lost_o     (tm_marker_lost)
   );
 
-  assign err_tm = {tm_err[3], 2'b00, tm_err[2:0]};
+  assign err_tm = {tm_marker_lost, tm_frame_err};
 
   wire pairs_done;
 
@@ -693,7 +695,7 @@ module helios_top #(
 
   wire [31:0] st_data;
   wire        st_valid, st_ready, st_last, st_user;
-  wire [3:0]  streak_frame_err;
+  wire [FRAME_ERR_W-1:0] streak_frame_err;
 
   color_path #(
     .COLORS(COLORS),
@@ -723,11 +725,11 @@ module helios_top #(
     .height_i     (height),
     .err_clear_i  (err_clear[REG_ERR_CLEAR_STREAK_LSB]),
     .frame_err_o  (streak_frame_err),
-    .overflow_o   (),
-    .dropped_o    (streak_dropped)
+    .overflow_o      (),
+    .overflow_count_o(streak_dropped)
   );
 
-  assign err_streak = {1'b0, streak_frame_err};
+  assign err_streak = streak_frame_err;
   wire unused_streak_user = st_user;  // frames are delimited by the end words
 
   // Records into STREAK_DATA; each frame end, with the number of that frame's records waiting

@@ -262,7 +262,7 @@ inline constexpr std::array kErrClearFields{
     field<ErrClearPq>("PQ", 0, "write 1: clear ERR_PQ")};
 inline constexpr std::array kCounterFields{
     field<Whole>("COUNT", 0, "saturating count since reset or CNT_CLEAR")};
-inline constexpr std::array kTmOverflowFields{field<Field<0, 16>>(
+inline constexpr std::array kTmOverflowFields{field<Field<0, 24>>(
     "COUNT", 0, "the matcher's saturating count; cleared by ERR_CLEAR.TM, not by CNT_CLEAR")};
 inline constexpr std::array kStreakDroppedFields{field<Field<0, 24>>(
     "COUNT", 0,
