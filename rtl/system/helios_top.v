@@ -530,7 +530,8 @@ module helios_top #(
     .SRAM_LAT      (SRAM_LAT),
     .FEAT_FIFO_LOG2(FEAT_FIFO_LOG2),
     .MAX_W         (MAX_W),
-    .MAX_H         (MAX_H)
+    .MAX_H         (MAX_H),
+    .RING_LOG2     (SRAM_RING_SLOTS_LOG2)
   ) u_tm (
     .clk               (clk),
     .rst               (core_rst),

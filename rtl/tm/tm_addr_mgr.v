@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// Image address manager: writes incoming gray frames into a ring of eight SRAM images and maps (image, y, x) to word addresses.
+// Image address manager: writes incoming gray frames into a ring of SRAM images and maps (image, y, x) to word addresses.
 `default_nettype none
 
-// docs/tm.md section 4. Frames are counted from reset; frame n lives in slot n mod 8. The
+// docs/tm.md section 4. Frames are counted from reset; frame n lives in slot n mod 2^RING_LOG2
+// (8 slots fill the 4 MiB SRAM; the system top keeps 4 and leaves the upper half to its result
+// banks). The
 // manager publishes how many frames are complete and how many rows of the one in progress
 // are, so the dispatcher can start on a feature as soon as its search rows are in SRAM. A
 // row counts as written when its last word is handed to the controller: writes win the SRAM
@@ -10,8 +12,9 @@
 // (docs/framing.md); a frame cut short by a tuser counts as complete, so nothing waits for
 // the rows it never got.
 module tm_addr_mgr #(
-  parameter integer MAX_W = 640, // fallback width for an illegal width_i/height_i, 8..1024
-  parameter integer MAX_H = 480  // fallback height, 8..512
+  parameter integer MAX_W     = 640, // fallback width for an illegal width_i/height_i, 8..1024
+  parameter integer MAX_H     = 480, // fallback height, 8..512
+  parameter integer RING_LOG2 = 3    // log2 of the image slots in the ring, 1..3
 ) (
   input  wire                   clk,
   input  wire                   rst,
@@ -57,6 +60,9 @@ module tm_addr_mgr #(
     if (MAX_W < 8 || MAX_W > 1024 || MAX_H < 8 || MAX_H > 512) begin : gen_bad_max
       $error("tm_addr_mgr: MAX_W must be in 8..1024 and MAX_H in 8..512");
     end
+    if (RING_LOG2 < 1 || RING_LOG2 > 3) begin : gen_bad_ring
+      $error("tm_addr_mgr: RING_LOG2 must be in 1..3 (two to eight image slots)");
+    end
   endgenerate
 
   reg [31:0] word_q, word_d;
@@ -80,11 +86,14 @@ module tm_addr_mgr #(
   wire [8:0] pyl;
 
   // A new frame may start only while it cannot overwrite the dispatcher's template image:
-  // frame n goes to slot n mod 8, so n - f must stay below 8 (signed: f may run ahead). A
-  // tuser inside a frame starts frame done + 1, the cut one counting as complete.
+  // frame n goes to slot n mod SLOTS, so n - f must stay below SLOTS (signed: f may run
+  // ahead). A tuser inside a frame starts frame done + 1, the cut one counting as complete.
+  localparam integer SLOTS_I   = 1 << RING_LOG2;
+  localparam [7:0]   SLOTS     = SLOTS_I[7:0];
+  localparam [2:0]   SLOT_MASK = SLOTS_I[2:0] - 3'd1;
   wire [7:0] start_no = done_q + {7'd0, active};
   wire [7:0] ahead    = start_no - disp_frame_i;
-  wire       ring_ok  = $signed(ahead) < $signed(8'd8);
+  wire       ring_ok  = $signed(ahead) < $signed(SLOTS);
   wire       stalled  = wr_valid_q && !wr_ready_i;
   wire       can_take = !stalled && ((active && !s_axis_tuser) || ring_ok);
   wire       beat     = s_axis_tvalid && can_take;
@@ -127,7 +136,7 @@ module tm_addr_mgr #(
   endfunction
 
   // The slot of the frame the pixel belongs to.
-  wire [2:0] slot = fr_cut ? done_q[2:0] + 3'd1 : done_q[2:0];
+  wire [2:0] slot = (fr_cut ? done_q[2:0] + 3'd1 : done_q[2:0]) & SLOT_MASK;
 
   reg [31:0] packed_word;
 
@@ -180,8 +189,8 @@ module tm_addr_mgr #(
     end
   end
 
-  wire [2:0] tmpl_slot = disp_frame_i[2:0];
-  wire [2:0] srch_slot = disp_frame_i[2:0] + 3'd1;
+  wire [2:0] tmpl_slot = disp_frame_i[2:0] & SLOT_MASK;
+  wire [2:0] srch_slot = (disp_frame_i[2:0] + 3'd1) & SLOT_MASK;
 
   assign s_axis_tready = can_take;
   assign wr_valid_o    = wr_valid_q;
@@ -194,7 +203,7 @@ module tm_addr_mgr #(
   assign tmpl_y_last_o = slot_y_last_q[tmpl_slot];
   assign srch_x_last_o = slot_x_last_q[srch_slot];
   assign srch_y_last_o = slot_y_last_q[srch_slot];
-  assign tr_addr_o     = sram_addr(tr_frame_i[2:0], tr_y_i, tr_k_i);
+  assign tr_addr_o     = sram_addr(tr_frame_i[2:0] & SLOT_MASK, tr_y_i, tr_k_i);
 
   wire unused_tr = ^{s_axis_tlast, tr_frame_i[7:3]};
 

@@ -13,7 +13,8 @@ module tm_core #(
   parameter integer FEAT_FIFO_LOG2 = 12,  // log2 of the feature FIFO depth (4096 holds a frame's features)
   parameter integer OUT_FIFO_LOG2  = 4,   // log2 of the output FIFO depth, 64-bit beats
   parameter integer MAX_W          = 640, // fallback image width for an illegal width_i, 8..1024
-  parameter integer MAX_H          = 480  // fallback image height, 8..512
+  parameter integer MAX_H          = 480, // fallback image height, 8..512
+  parameter integer RING_LOG2      = 3    // log2 of the image slots in the SRAM ring, 1..3
 ) (
   input  wire                         clk,
   input  wire                         rst,
@@ -92,8 +93,9 @@ module tm_core #(
   wire [19:0] tr_addr;
 
   tm_addr_mgr #(
-    .MAX_W(MAX_W),
-    .MAX_H(MAX_H)
+    .MAX_W    (MAX_W),
+    .MAX_H    (MAX_H),
+    .RING_LOG2(RING_LOG2)
   ) u_addr_mgr (
     .clk          (clk),
     .rst          (rst),
