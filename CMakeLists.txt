@@ -29,16 +29,18 @@ enable_testing()
 include(GoogleTest)
 include(cmake/HeliosRtl.cmake)
 
-# The one definition of where test data lives: the shipped vectors and Debian's opencv-doc
-# samples (installed by scripts/install-deps). Link helios_data to see them as
-# HELIOS_VECTORS_DIR and HELIOS_OPENCV_SAMPLE_DATA.
+# The one definition of where test data lives: the shipped vectors, Debian's opencv-doc samples
+# (installed by scripts/install-deps) and docs/ (for tests that check a doc file against the
+# design). Link helios_data to see them as HELIOS_VECTORS_DIR, HELIOS_OPENCV_SAMPLE_DATA and
+# HELIOS_DOCS_DIR.
 set(HELIOS_VECTORS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/vectors")
 set(HELIOS_OPENCV_SAMPLE_DATA "/usr/share/doc/opencv-doc/examples/data" CACHE PATH
     "Directory of OpenCV's sample data (left_intrinsics.yml, sample images)")
 add_library(helios_data INTERFACE)
 target_compile_definitions(helios_data INTERFACE
     HELIOS_VECTORS_DIR="${HELIOS_VECTORS_DIR}"
-    HELIOS_OPENCV_SAMPLE_DATA="${HELIOS_OPENCV_SAMPLE_DATA}")
+    HELIOS_OPENCV_SAMPLE_DATA="${HELIOS_OPENCV_SAMPLE_DATA}"
+    HELIOS_DOCS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/docs")
 
 add_compile_options(-Wall -Wextra)
 

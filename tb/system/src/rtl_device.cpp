@@ -156,6 +156,7 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     HardwareFrame out;
     out.index = k;
     d.reads = 0;
+    std::vector<RtlEvent> events;
     const size_t starts_before = d.camera.user_cycles().size();
     d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
     const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
@@ -167,8 +168,16 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
             throw std::runtime_error("rtl device: frame " + std::to_string(k) +
                                      " not finished within " + std::to_string(d.opt.watchdog) +
                                      " cycles");
+        const uint64_t irq_cycle = d.sim.cycle();
         const uint32_t cause = d.read(hr::kIrqStatus);
         d.write(hr::kIrqStatus, cause);
+        for (const auto& [bit, name] : {std::pair{hr::IrqFrameDone::lsb, "FRAME_DONE"},
+                                        std::pair{hr::IrqFeaturesDone::lsb, "FEATURES_DONE"},
+                                        std::pair{hr::IrqPairsDone::lsb, "PAIRS_DONE"},
+                                        std::pair{hr::IrqListReady::lsb, "LIST_READY"},
+                                        std::pair{hr::IrqStreaksReady::lsb, "STREAKS_READY"},
+                                        std::pair{hr::IrqError::lsb, "ERROR"}})
+            if ((cause >> bit) & 1u) events.push_back({irq_cycle, std::string("irq ") + name});
         if (hr::IrqFrameDone::get(cause)) want_frame = false;
         if (hr::IrqFeaturesDone::get(cause)) {
             out.features = d.read(hr::kHarrisFeatures);
@@ -226,6 +235,11 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     stats_.cycles = d.sim.cycle() - start;
     stats_.camera_cycles = d.camera.last_cycle() - start + 1;
     stats_.register_reads = d.reads;
+    events.push_back({d.camera.last_cycle(), "last pixel"});
+    for (RtlEvent& e : events) e.cycle -= start;
+    std::sort(events.begin(), events.end(),
+              [](const RtlEvent& a, const RtlEvent& b) { return a.cycle < b.cycle; });
+    stats_.events = std::move(events);
     out.cycles = stats_.cycles;
     if (!d.opt.trace_path.empty() && k == d.opt.trace_last) d.sim.close_trace();
     if (!d.sram.ok()) throw std::runtime_error("rtl device: " + d.sram.error());

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "helios/formats/registers.hpp"
 #include "helios/golden/rgb565.hpp"
 #include "helios/golden/system_device.hpp"
+#include "helios/tb/fst_names.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/random.hpp"
 #include "helios/tb/system/rtl_device.hpp"
@@ -173,6 +176,10 @@ TEST(SystemCycles, FullFrameOnePixelPerClock) {
         expect_same(g, r, static_cast<uint64_t>(k));
         EXPECT_EQ(rtl.last_stats().camera_cycles, 640u * 480u) << "one pixel per clock";
         cycles.push_back(rtl.last_stats().cycles);
+        // The frame's timeline (docs/system.md, "A frame on the bus").
+        for (const auto& e : rtl.last_stats().events)
+            std::printf("  frame %d cycle %8llu: %s\n", k, static_cast<unsigned long long>(e.cycle),
+                        e.what.c_str());
         std::printf("frame %d: %llu cycles, %u features, %zu pairs\n", k,
                     static_cast<unsigned long long>(rtl.last_stats().cycles), r.features,
                     r.pairs ? r.pairs->pairs.size() : size_t{0});
@@ -184,6 +191,29 @@ TEST(SystemCycles, FullFrameOnePixelPerClock) {
     // write-back included); at 30 frames per second a frame period is 3.33 M cycles.
     EXPECT_EQ(cycles[0], 309'166u);
     EXPECT_EQ(cycles[1], 1'023'546u);
+}
+
+// docs/gtkw/helios_top.gtkw names only signals a trace of the top has.
+TEST(SystemTrace, GtkwaveLayoutMatchesTheRtl) {
+    const std::string fst = ::testing::TempDir() + "/helios_top_layout.fst";
+    {
+        RtlDeviceOptions ro;
+        ro.trace_path = fst;
+        ro.trace_first = 0;
+        ro.trace_last = 0;
+        RtlDevice rtl(ro);
+        hs::Settings s;
+        s.width = 16;
+        s.height = 8;
+        rtl.configure(s);
+        rtl.process(std::vector<uint16_t>(16 * 8, 0x1234));
+    }
+    const std::set<std::string> have = helios::tb::fst_signal_names(fst);
+    const std::vector<std::string> want =
+        helios::tb::gtkw_signals(std::string(HELIOS_DOCS_DIR) + "/gtkw/helios_top.gtkw");
+    ASSERT_GT(want.size(), 20u);
+    for (const std::string& w : want) EXPECT_TRUE(have.count(w)) << w << " is not in the trace";
+    std::remove(fst.c_str());
 }
 
 }  // namespace

@@ -25,11 +25,18 @@ struct RtlDeviceOptions {
     uint64_t trace_last = 0;
 };
 
-// What one process() call cost, for profiling.
+// One thing that happened during a frame, at a cycle counted from the frame's first pixel.
+struct RtlEvent {
+    uint64_t cycle = 0;
+    std::string what;  // "last pixel", "irq FRAME_DONE", ...
+};
+
+// What one process() call cost, for profiling, and when each interrupt came.
 struct RtlFrameStats {
-    uint64_t cycles = 0;          // first pixel taken to the last interrupt handled
-    uint64_t camera_cycles = 0;   // first to last pixel taken
-    uint64_t register_reads = 0;  // bus reads software made for the frame
+    uint64_t cycles = 0;           // first pixel taken to the last interrupt handled
+    uint64_t camera_cycles = 0;    // first to last pixel taken
+    uint64_t register_reads = 0;   // bus reads software made for the frame
+    std::vector<RtlEvent> events;  // the interrupts software took, and the camera's last pixel
 };
 
 class RtlDevice : public sw::system::Device {
