@@ -11,4 +11,6 @@ helios_core(tm_core DIRS tm common PARAMS P=8 SRAM_LAT=8)
 helios_core(tm_core DIRS tm common PARAMS P=2 MAX_W=1024 MAX_H=512)
 # The search geometry on its own, for its test against golden::tm_area (tb/tm/test_tm_geometry.cpp).
 helios_core(tm_geometry DIRS tm common MODEL Vtm_geometry)
+# The per-feature search offset on its own, against golden::tm_offset (tb/tm/test_tm_predict.cpp).
+helios_core(tm_predict DIRS tm common MODEL Vtm_predict)
 helios_core(tm_core DIRS tm common PARAMS RING_LOG2=1)

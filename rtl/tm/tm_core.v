@@ -55,6 +55,8 @@ module tm_core #(
   input  wire [9:0]                   height_i,
   input  wire [10:0]                  search_dx_i,        // signed offset of the search centre, per feature
   input  wire [9:0]                   search_dy_i,
+  input  wire [15:0]                  pred_a_i,           // signed Q0.16 predicted step, per feature (docs/tm.md section 1); 0 = none
+  input  wire [15:0]                  pred_b_i,
   input  wire                         err_clear_i,        // clears frame_err_o, overflow_*, marker_lost_o (an error of this cycle stays set)
   output wire                         done_o,             // interrupt: a frame's list has left
   output wire [TM_MARKER_PAIRS_W-1:0] done_pairs_o,
@@ -197,6 +199,8 @@ module tm_core #(
     .s_axis_feat_tuser (s_axis_feat_tuser),
     .search_dx_i       (search_dx_i),
     .search_dy_i       (search_dy_i),
+    .pred_a_i          (pred_a_i),
+    .pred_b_i          (pred_b_i),
     .frame_o           (disp_frame),
     .frames_done_i     (frames_done),
     .cur_active_i      (cur_active),

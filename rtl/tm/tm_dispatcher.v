@@ -4,6 +4,7 @@
 
 // docs/tm.md sections 1, 3, 4 and 5. Structure only: each concern is its own block.
 //   tm_feat_fifo  features and markers from Harris, never back-pressured, losses counted
+//   tm_predict    the FIFO head's search offset: global plus predicted (combinational)
 //   tm_geometry   the FIFO head's search area and valid windows (combinational)
 //   tm_fetch      waits for the images, hands each job to the next PE, reads its words
 //   tm_collect    PE results round-robin into three beats per pair, the frame's marker
@@ -27,6 +28,8 @@ module tm_dispatcher #(
 
   input  wire [10:0]                  search_dx_i,        // signed search-centre offset, sampled per feature
   input  wire [9:0]                   search_dy_i,
+  input  wire [15:0]                  pred_a_i,           // signed Q0.16 per-feature prediction (tm_predict), sampled per feature
+  input  wire [15:0]                  pred_b_i,
 
   // Address manager.
   output wire [7:0]                   frame_o,            // feature frame f being dispatched
@@ -123,6 +126,21 @@ module tm_dispatcher #(
     .marker_lost_o     (marker_lost_o)
   );
 
+  // The head feature's search offset.
+  wire [10:0] feat_dx;
+  wire [9:0]  feat_dy;
+
+  tm_predict u_predict (
+    .x_i        (head_x),
+    .y_i        (head_y),
+    .search_dx_i(search_dx_i),
+    .search_dy_i(search_dy_i),
+    .pred_a_i   (pred_a_i),
+    .pred_b_i   (pred_b_i),
+    .dx_o       (feat_dx),
+    .dy_o       (feat_dy)
+  );
+
   // Geometry of the head feature, against the sizes of its two images.
   wire signed [13:0] geo_sx0;
   wire signed [13:0] geo_sy0;
@@ -135,8 +153,8 @@ module tm_dispatcher #(
   tm_geometry u_geometry (
     .x_i          (head_x),
     .y_i          (head_y),
-    .search_dx_i  (search_dx_i),
-    .search_dy_i  (search_dy_i),
+    .search_dx_i  (feat_dx),
+    .search_dy_i  (feat_dy),
     .tmpl_x_last_i(tmpl_x_last_i),
     .tmpl_y_last_i(tmpl_y_last_i),
     .srch_x_last_i(srch_x_last_i),

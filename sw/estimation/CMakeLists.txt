@@ -2,8 +2,10 @@
 # Motion estimation (thesis chapter 4): two-point similarity, RANSAC, sub-pixel and least-squares
 # refinement, the hover accumulator.
 add_library(helios_sw_estimation STATIC
+    src/gradient_refine.cpp
     src/hover.cpp
     src/ransac.cpp
+    src/search_prediction.cpp
     src/similarity_lsq.cpp
     src/subpixel.cpp
     src/two_point_similarity.cpp)

@@ -14,3 +14,7 @@ gtest_discover_tests(test_tm_rtl NO_PRETTY_VALUES PROPERTIES LABELS tm DISCOVERY
 add_executable(test_tm_geometry test_tm_geometry.cpp)
 target_link_libraries(test_tm_geometry PRIVATE helios_tb_tm helios_tb_gtest helios_model_Vtm_geometry)
 gtest_discover_tests(test_tm_geometry PROPERTIES LABELS tm DISCOVERY_TIMEOUT 60)
+
+add_executable(test_tm_predict test_tm_predict.cpp)
+target_link_libraries(test_tm_predict PRIVATE helios_tb_tm helios_tb_gtest helios_model_Vtm_predict)
+gtest_discover_tests(test_tm_predict PROPERTIES LABELS tm DISCOVERY_TIMEOUT 60)

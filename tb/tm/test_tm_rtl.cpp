@@ -2,6 +2,7 @@
 // tm_core RTL against the golden model: every beat of every pair, known motion, Harris-RTL and
 // synthetic features, all stall modes, cycle counts.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <random>
@@ -169,6 +170,71 @@ TEST_P(TmStall, SmallImagesSyntheticBitExact) {
     HELIOS_ASSERT_BENCH(bench);
     expect_clean(bench);
     EXPECT_GT(total_pairs(g), 150u);
+}
+
+// The per-feature search prediction (tm_predict, docs/tm.md section 1) for a motion made with
+// moved(): the similarity's linear part minus the identity in Q0.16, its translation rounded.
+TmConfig prediction_of(const cv::Mat& m, double angle, double scale, double dx, double dy) {
+    const cv::Mat t = cv::getRotationMatrix2D(cv::Point2f(m.cols / 2.0f, m.rows / 2.0f), angle,
+                                              scale);
+    // [alpha beta; -beta alpha]: a = alpha - 1, b = -beta in [a -b; b a].
+    const double alpha = t.at<double>(0, 0), beta = t.at<double>(0, 1);
+    return {static_cast<int>(std::lround(t.at<double>(0, 2) + dx)),
+            static_cast<int>(std::lround(t.at<double>(1, 2) + dy)),
+            static_cast<int>(std::lround((alpha - 1.0) * 65536.0)),
+            static_cast<int>(std::lround(-beta * 65536.0))};
+}
+
+// A 4-degree turn of the full frame moves its corners 22 px vertically, past the search area at
+// offset 0; with the turn as the per-feature prediction every feature is searched about its
+// new place. Then small images under a prediction that moves the areas by up to 11 px across
+// one image, the global offsets pulling the other way.
+TEST_P(TmStall, PredictedSearchBitExact) {
+    const uint64_t seed = this->seed(250);
+    {
+        TmBench<Vtm_core> bench(stall(seed), seed, 3);
+        const cv::Mat a = load("aero1_640x480.png");
+        const cv::Mat b = moved(a, 4.0, 1.01, 3, -2);
+        const TmConfig cfg = prediction_of(a, 4.0, 1.01, 3, -2);
+        bench.set_search(cfg);
+        const std::vector<Beat> fa = harris_rtl_features(a, 4);
+        const TmFrame g = tm_match(a, b, positions(fa), cfg);
+        // Without the prediction the corners' minima are elsewhere: the test would notice a
+        // core that ignores pred_a_i / pred_b_i.
+        const TmFrame flat = tm_match(a, b, positions(fa), {cfg.search_dx, cfg.search_dy});
+        std::size_t differ = 0;
+        for (std::size_t k = 0; k < std::min(g.pairs.size(), flat.pairs.size()); ++k)
+            differ += !(g.pairs[k] == flat.pairs[k]);
+        EXPECT_GT(differ, 100u);
+        bench.push_image(a);
+        bench.push_image(b);
+        bench.push_features(fa);
+        bench.expect(g);
+        ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
+        HELIOS_ASSERT_BENCH(bench);
+        expect_clean(bench);
+        EXPECT_GT(g.pairs.size(), 250u);
+    }
+    {
+        TmBench<Vtm_core> bench(stall(seed + 1), seed + 1, 3);
+        const cv::Mat fruits = load("fruits_160x120.png");
+        const std::vector<cv::Mat> img = {fruits, moved(fruits, -5.0, 0.97, 2, -1),
+                                          moved(fruits, 3.0, 1.04, -4, 3)};
+        const TmConfig cfg{-5, 4, 3000, -4500};
+        bench.set_search(cfg);
+        std::vector<TmFrame> g;
+        for (size_t k = 0; k + 1 < img.size(); ++k) {
+            const std::vector<TmFeature> f = border_and_cluster(img[k].size(), seed + k, 40);
+            g.push_back(tm_match(img[k], img[k + 1], f, cfg));
+            bench.push_features(f);
+        }
+        for (const auto& m : img) bench.push_image(m);
+        for (const auto& f : g) bench.expect(f);
+        ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
+        HELIOS_ASSERT_BENCH(bench);
+        expect_clean(bench);
+        EXPECT_GT(total_pairs(g), 80u);
+    }
 }
 
 // The small build: one PE, SRAM latency 1, a 16-entry feature FIFO (so at most one frame's

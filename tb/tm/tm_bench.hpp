@@ -99,6 +99,8 @@ public:
         d.height_i = 0;
         d.search_dx_i = 0;
         d.search_dy_i = 0;
+        d.pred_a_i = 0;
+        d.pred_b_i = 0;
         d.err_clear_i = 0;
         d.aux_wr_valid_i = 0;  // no result write-back outside the system top
         pairs_.on_beat = [this](const Beat& b, uint64_t c) {
@@ -127,6 +129,12 @@ public:
     void set_offsets(int dx, int dy) {
         this->dut().search_dx_i = static_cast<SData>(dx & 0x7FF);
         this->dut().search_dy_i = static_cast<SData>(dy & 0x3FF);
+    }
+    // Global offsets and the per-feature prediction (docs/tm.md section 1).
+    void set_search(const golden::TmConfig& c) {
+        set_offsets(c.search_dx, c.search_dy);
+        this->dut().pred_a_i = static_cast<SData>(c.pred_a & 0xFFFF);
+        this->dut().pred_b_i = static_cast<SData>(c.pred_b & 0xFFFF);
     }
 
     void push_image(const cv::Mat& gray8) {

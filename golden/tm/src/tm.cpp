@@ -25,12 +25,25 @@ int align_down4(int v) {
 
 }  // namespace
 
+TmOffset tm_offset(TmFeature f, const TmConfig& cfg) {
+    using namespace formats::tm;
+    // Products and sums are exact in 64 bits; >> on a negative value is the floor (C++20).
+    const int64_t a = std::clamp(cfg.pred_a, kPredMin, kPredMax);
+    const int64_t b = std::clamp(cfg.pred_b, kPredMin, kPredMax);
+    const int64_t half = int64_t{1} << (kPredFracBits - 1);
+    const int64_t px = (a * f.x - b * f.y + half) >> kPredFracBits;
+    const int64_t py = (b * f.x + a * f.y + half) >> kPredFracBits;
+    return {static_cast<int>(std::clamp<int64_t>(cfg.search_dx + px, kSearchDxMin, kSearchDxMax)),
+            static_cast<int>(std::clamp<int64_t>(cfg.search_dy + py, kSearchDyMin, kSearchDyMax))};
+}
+
 TmArea tm_area(TmFeature f, const TmConfig& cfg, cv::Size ti, cv::Size si) {
     TmArea a;
     a.template_ok =
         f.x >= kTmAnchor && f.y >= kTmAnchor && f.x + 4 <= ti.width - 1 && f.y + 4 <= ti.height - 1;
-    const int cx = f.x + cfg.search_dx;
-    const int cy = f.y + cfg.search_dy;
+    const TmOffset off = tm_offset(f, cfg);
+    const int cx = f.x + off.dx;
+    const int cy = f.y + off.dy;
     a.sx0 = align_down4(cx - 31);
     a.sy0 = cy - 15;
     a.u_lo = std::max(0, -a.sx0);

@@ -16,6 +16,8 @@ double curve_value(Quantity q, const sw::Similarity& c, sw::Point2 centre) {
             return c.scale;
         case Quantity::kTranslationX:
             return c.apply(centre).x - centre.x;
+        case Quantity::kTranslationY:
+            return c.apply(centre).y - centre.y;
     }
     return 0.0;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,23 +15,39 @@
 
 namespace helios::experiments {
 
-HeliosPairs helios_pairs(const cv::Mat& frame_f, const cv::Mat& frame_f1,
-                         const HeliosFrontEndConfig& cfg) {
-    const golden::HarrisConfig hc{frame_f.cols, frame_f.rows, cfg.harris_threshold, cfg.harris_nms};
-    const golden::HarrisFrame hf = golden::harris(frame_f, hc);
+std::vector<golden::TmFeature> helios_features(const cv::Mat& frame,
+                                               const HeliosFrontEndConfig& cfg) {
+    const golden::HarrisConfig hc{frame.cols, frame.rows, cfg.harris_threshold, cfg.harris_nms};
+    const golden::HarrisFrame hf = golden::harris(frame, hc);
     std::vector<golden::TmFeature> feats;
     feats.reserve(hf.features.size());
     for (uint32_t w : hf.features) {
         const formats::Feature f = formats::harris::unpack(w);
         feats.push_back({static_cast<int>(f.x), static_cast<int>(f.y)});
     }
-    const golden::TmFrame tf =
-        golden::tm_match(frame_f, frame_f1, feats, golden::TmConfig{cfg.search_dx, cfg.search_dy});
+    return feats;
+}
+
+HeliosPairs helios_match(const cv::Mat& frame_f, const cv::Mat& frame_f1,
+                         const std::vector<golden::TmFeature>& features,
+                         const golden::TmConfig& search) {
+    golden::TmFrame tf = golden::tm_match(frame_f, frame_f1, features, search);
     HeliosPairs out;
-    out.features = feats.size();
+    out.features = features.size();
     out.dropped = tf.dropped;
-    out.pairs = tf.pairs;
+    out.pairs = std::move(tf.pairs);
     return out;
+}
+
+HeliosPairs helios_pairs(const cv::Mat& frame_f, const cv::Mat& frame_f1,
+                         const HeliosFrontEndConfig& cfg) {
+    return helios_match(frame_f, frame_f1, helios_features(frame_f, cfg));
+}
+
+sw::GrayView gray_view(const cv::Mat& m) {
+    if (m.empty() || m.type() != CV_8UC1 || !m.isContinuous())
+        throw std::invalid_argument("gray_view: needs a continuous CV_8UC1 image");
+    return {std::span<const uint8_t>(m.ptr<uint8_t>(0), m.total()), m.cols, m.rows};
 }
 
 std::vector<cv::Point2f> opencv_harris_corners(const cv::Mat& frame, int max_corners) {

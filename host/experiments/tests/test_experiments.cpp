@@ -70,10 +70,10 @@ TEST(Motion, LegsAddUpToTheThesisTotals) {
         const hx::Motion m = hx::build_motion(kCentre, e.legs);
         EXPECT_EQ(m.leg_ends.size(), e.legs.size());
         sw::Similarity c;
-        std::vector<double> curve{hx::curve_value(e.quantity, c, kCentre)};
+        std::vector<double> curve{hx::curve_value(e.quantities[0], c, kCentre)};
         for (const auto& s : m.steps) {
             c = s.compose(c);
-            curve.push_back(hx::curve_value(e.quantity, c, kCentre));
+            curve.push_back(hx::curve_value(e.quantities[0], c, kCentre));
         }
         const hx::Totals t = hx::totals(curve, m.leg_ends);
         EXPECT_NEAR(t.total, truth, 1e-9 * truth) << e.name;
@@ -233,14 +233,14 @@ hx::ExperimentResult run_short(const hx::Experiment& e) {
     for (const auto& m : r.methods) {
         ::testing::Test::RecordProperty(
             std::string(hx::method_name(m.method)).substr(0, 40) + " error %",
-            std::to_string(m.error_pct));
+            std::to_string(m.q().error_pct));
         EXPECT_EQ(m.unmeasured, 0u) << hx::method_name(m.method);
     }
     return r;
 }
 
-double err(const hx::ExperimentResult& r, hx::Method m) {
-    return r.at(m).error_pct;
+double err(const hx::ExperimentResult& r, hx::Method m, std::size_t q = 0) {
+    return r.at(m).q(q).error_pct;
 }
 
 }  // namespace
@@ -248,7 +248,7 @@ double err(const hx::ExperimentResult& r, hx::Method m) {
 TEST(ShortExperiment, Rotation) {
     const hx::ExperimentResult r = run_short(hx::short_rotation());
     ASSERT_EQ(r.frames, 67u);
-    EXPECT_NEAR(r.truth.total, 90.0, 1e-9);
+    EXPECT_NEAR(r.truth[0].total, 90.0, 1e-9);
     EXPECT_LT(err(r, hx::Method::kBoth), 0.040);  // measured 0.0323 %, +25%
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kThesis));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
@@ -259,7 +259,7 @@ TEST(ShortExperiment, Rotation) {
 TEST(ShortExperiment, Scale) {
     const hx::ExperimentResult r = run_short(hx::short_scale());
     ASSERT_EQ(r.frames, 44u);
-    EXPECT_NEAR(r.truth.total, 1.0, 1e-9);
+    EXPECT_NEAR(r.truth[0].total, 1.0, 1e-9);
     EXPECT_LT(err(r, hx::Method::kBoth), 0.121);  // measured 0.0968 %, +25%
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));
@@ -268,7 +268,7 @@ TEST(ShortExperiment, Scale) {
 TEST(ShortExperiment, Translation) {
     const hx::ExperimentResult r = run_short(hx::short_translation());
     ASSERT_EQ(r.frames, 50u);
-    EXPECT_NEAR(r.truth.total, 112.5, 1e-9);
+    EXPECT_NEAR(r.truth[0].total, 112.5, 1e-9);
     EXPECT_LT(err(r, hx::Method::kBoth), 0.0168);  // measured 0.0135 %, +25%
     // The integer pipelines lose about 2 %: every sub-pixel part of a step is rounded away.
     // Measured 2.22 % and 2.03 %, bounds 25% below.

@@ -35,6 +35,12 @@ const HoverSample& HoverEstimator::push(std::span<const formats::tm::Pair> pairs
     return acc_.push(last_.estimate);
 }
 
+const HoverSample& HoverEstimator::push(std::span<const formats::tm::Pair> pairs,
+                                        const ImagePair& images) {
+    last_ = estimate_similarity_ransac(pairs, images, frame_config());
+    return acc_.push(last_.estimate);
+}
+
 const HoverSample& HoverEstimator::push(std::span<const PointPair> pairs) {
     last_ = estimate_similarity_ransac(pairs, frame_config());
     return acc_.push(last_.estimate);

@@ -89,15 +89,79 @@ std::vector<std::size_t> inliers_of(const Similarity& s, std::span<const PointPa
 
 }  // namespace
 
+namespace {
+
+// Rounds of: refine every current inlier on the pixels (warped by the current estimate's rotation
+// and scale), fit over the refined ones, re-select the inliers under the fit. Points are replaced
+// only where a refinement succeeded; the others keep their starting position and stay out of
+// the fit.
+void refine_on_pixels(std::span<const PointPair> start, const ImagePair& images,
+                      const RansacConfig& cfg, RansacResult& res) {
+    const double thr_sq = cfg.inlier_threshold * cfg.inlier_threshold;
+    std::vector<PointPair> cur(start.begin(), start.end());
+    Similarity est = *res.estimate;
+    std::vector<std::size_t> in = res.inliers, used;
+    for (int round = 0; round < cfg.gradient.rounds; ++round) {
+        std::vector<std::size_t> ok;
+        for (std::size_t i : in) {
+            const auto q = refine_match(images, start[i].from(), start[i].to(), est, cfg.gradient);
+            if (!q) continue;
+            cur[i].x2 = q->x;
+            cur[i].y2 = q->y;
+            ok.push_back(i);
+        }
+        if (ok.size() < 3) break;
+        const auto fit = fit_similarity_lsq(cur, ok);
+        if (!fit) break;
+        est = *fit;
+        used = std::move(ok);
+        in = inliers_of(est, cur, thr_sq);
+    }
+    if (used.empty()) return;  // nothing refined: the estimate from the SSD positions stands
+    res.estimate = est;
+    res.inliers = std::move(used);
+    res.refined = res.inliers.size();
+    res.points = std::move(cur);
+}
+
+}  // namespace
+
 RansacResult estimate_similarity_ransac(std::span<const formats::tm::Pair> records,
                                         const RansacConfig& cfg) {
-    const std::vector<PointPair> points =
-        cfg.subpixel ? refine_subpixel(records) : integer_points(records);
-    return estimate_similarity_ransac(std::span<const PointPair>(points), cfg);
+    return estimate_similarity_ransac(records, ImagePair{}, cfg);
+}
+
+RansacResult estimate_similarity_ransac(std::span<const formats::tm::Pair> records,
+                                        const ImagePair& images, const RansacConfig& cfg) {
+    std::vector<std::size_t> keep;  // record index of each point
+    std::vector<PointPair> points;
+    keep.reserve(records.size());
+    points.reserve(records.size());
+    std::size_t edge = 0;
+    for (std::size_t k = 0; k < records.size(); ++k) {
+        if (cfg.reject_edge_minima && records[k].nbr_valid != formats::tm::kNbrAll) {
+            ++edge;
+            continue;
+        }
+        keep.push_back(k);
+        points.push_back(cfg.subpixel ? refine_subpixel(records[k]) : integer_points(records[k]));
+    }
+    RansacResult res = estimate_similarity_ransac(std::span<const PointPair>(points), cfg);
+    if (res.ok() && cfg.gradient.enable && !images.earlier.empty() && !images.later.empty())
+        refine_on_pixels(points, images, cfg, res);
+    // Back to record indices; the left-out records keep their reported positions.
+    std::vector<PointPair> all = integer_points(records);
+    for (std::size_t i = 0; i < keep.size(); ++i) all[keep[i]] = res.points[i];
+    res.points = std::move(all);
+    for (std::size_t& i : res.inliers) i = keep[i];
+    if (res.iterations > 0) res.best_pair = {keep[res.best_pair[0]], keep[res.best_pair[1]]};
+    res.edge_rejected = edge;
+    return res;
 }
 
 RansacResult estimate_similarity_ransac(std::span<const PointPair> pairs, const RansacConfig& cfg) {
     RansacResult res;
+    res.points.assign(pairs.begin(), pairs.end());
     const std::size_t n = pairs.size();
     if (n < 2) {
         res.status = RansacStatus::kTooFewPairs;

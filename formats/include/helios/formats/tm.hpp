@@ -17,6 +17,19 @@ inline constexpr uint8_t kNbrUp = 1u << 2;     // SSD at (x2, y2 - 1)
 inline constexpr uint8_t kNbrDown = 1u << 3;   // SSD at (x2, y2 + 1)
 inline constexpr uint8_t kNbrAll = 0x0F;
 
+// Per-feature search prediction (docs/tm.md section 1): the search centre of a feature at (x, y)
+// moves by the global offsets plus (a x - b y, b x + a y) / 2^16, the displacement of (x, y) under
+// a predicted similarity whose linear part is I + [a -b; b a] / 2^16. a and b are 16-bit two's
+// complement (Q0.16, -0.5 .. 0.5 - 2^-16): rotations up to about 28 degrees a frame.
+inline constexpr unsigned kPredBits = 16;
+inline constexpr unsigned kPredFracBits = 16;
+inline constexpr int kPredMin = -(1 << (kPredBits - 1));
+inline constexpr int kPredMax = (1 << (kPredBits - 1)) - 1;
+// The search offsets' ranges (search_dx_i 11 bits, search_dy_i 10 bits, signed); the sum of a
+// global offset and a predicted one saturates to them.
+inline constexpr int kSearchDxMin = -1024, kSearchDxMax = 1023;
+inline constexpr int kSearchDyMin = -512, kSearchDyMax = 511;
+
 // One matched pair as the core reports it: (x, y) the feature in the template image, (x2, y2)
 // the minimum-SSD window's pixel (3, 3) in the search image, ssd its SSD, ssd_nbr the SSDs of
 // the four neighbouring windows (0 where the nbr_valid bit is clear).

@@ -26,15 +26,27 @@ inline constexpr int kTmWindowsU = kTmSearchCols - kTmTemplate + 1;  // 57
 inline constexpr int kTmWindowsV = kTmSearchRows - kTmTemplate + 1;  // 25
 inline constexpr int kTmAnchor = 3;  // feature / match position inside the 8x8
 
-struct TmConfig {
-    int search_dx = 0;  // search_dx_i: moves the search centre (feature prediction)
-    int search_dy = 0;  // search_dy_i
-};
-
 struct TmFeature {
     int x;
     int y;
 };
+
+struct TmConfig {
+    int search_dx = 0;  // search_dx_i: moves the search centre (feature prediction)
+    int search_dy = 0;  // search_dy_i
+    // pred_a_i, pred_b_i (Q0.16, formats::tm::kPred*): a per-feature offset, the displacement
+    // of the feature's position under a predicted similarity (section 1).
+    int pred_a = 0;
+    int pred_b = 0;
+};
+
+// Section 1: the search-centre offset of a feature at (x, y), global plus predicted, saturated
+// to the offset registers' ranges.
+struct TmOffset {
+    int dx = 0;
+    int dy = 0;
+};
+TmOffset tm_offset(TmFeature f, const TmConfig& cfg);
 
 // One matched pair, as the core reports it (helios/formats/tm.hpp).
 using TmPair = formats::tm::Pair;

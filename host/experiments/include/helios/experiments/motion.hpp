@@ -38,23 +38,34 @@ struct Motion {
 // ratio follows the speed profile.
 Motion build_motion(sw::Point2 centre, std::span<const Leg> legs, double ramp_fraction = 0.25);
 
-// What one experiment measures: the accumulated curve of Fig. 4.1 it plots.
+// What one experiment measures: the accumulated curves of Fig. 4.1 it plots.
 enum class Quantity {
     kRotation,      // accumulated angle, degrees (unwrapped)
     kScale,         // accumulated scale factor (product of the steps)
     kTranslationX,  // accumulated x shift of the image centre, pixels
+    kTranslationY,  // accumulated y shift of the image centre, pixels
 };
 std::string to_string(Quantity q);
 
 struct Experiment {
     std::string name;
-    Quantity quantity = Quantity::kRotation;
+    // The curves scored (at least one); the first is the one the thesis reported, if any.
+    std::vector<Quantity> quantities;
     std::vector<Leg> legs;
     double view_scale = 1.0;  // source pixels -> frame-0 pixels
     // The thesis's figures for this test (section 4.4.1): truth, estimate, error in percent.
     double thesis_truth = 0.0;
     double thesis_estimate = 0.0;
     double thesis_error_pct = 0.0;
+    // Speed profile of every leg (speed_profile); 0 = constant speed.
+    double ramp_fraction = 0.25;
+    // Sensor noise: Gaussian, this standard deviation in gray levels, added to every rendered
+    // frame (seeded per frame, so every method sees the same noisy frames). 0 = none.
+    double noise_sigma = 0.0;
+    // The photograph (a file of HELIOS_OPENCV_SAMPLE_DATA) and the frame size.
+    std::string source = "aloeL.jpg";
+    int frame_width = 640;
+    int frame_height = 480;
 };
 
 // The full experiments: rotation 636 deg in three same-sense turns, scale 1 -> 2.36 -> 1 ->
@@ -68,5 +79,23 @@ Experiment thesis_translation();
 Experiment short_rotation();
 Experiment short_scale();
 Experiment short_translation();
+
+// Beyond the thesis (docs/estimation.md section 9.6), on aloeL at 640 x 480 unless a photograph
+// and frame size are given:
+// a constant sub-pixel translation, 2.5 px right and 0.75 px down a frame, back and forth;
+Experiment subpixel_translation(bool shortened = false);
+// a rotation whose 4-degree peak step moves the frame corners 22 px vertically, past the
+// search area's 12 rows, back and forth;
+Experiment fast_rotation(bool shortened = false);
+// a zoom of 1.5 % a frame in and out, constant speed;
+Experiment zoom(bool shortened = false);
+// a wander of rotation, scale and translation together, with sensor noise (sigma 2).
+Experiment wander(bool shortened = false);
+
+// The four above on another photograph at 320 x 240 (the speeds scaled so that the rotation
+// still leaves the search area), named "<kind> / <photo>".
+std::vector<Experiment> photo_experiments(const std::string& photo, bool shortened = false);
+// Photographs of opencv-doc's samples the other tests do not use (docs/estimation.md 9.6).
+std::vector<std::string> extra_photographs();
 
 }  // namespace helios::experiments

@@ -10,6 +10,8 @@
 #include <opencv2/core.hpp>
 
 #include "helios/formats/tm.hpp"
+#include "helios/golden/tm.hpp"
+#include "helios/sw/estimation/image.hpp"
 #include "helios/sw/estimation/types.hpp"
 
 namespace helios::experiments {
@@ -22,8 +24,6 @@ struct HeliosFrontEndConfig {
     // to 1 halves the count and doubles the rotation error (docs/estimation.md section 9).
     uint16_t harris_threshold = 0;
     bool harris_nms = true;
-    int search_dx = 0;  // the TM core's global search offsets (unused: the motions stay inside
-    int search_dy = 0;  // the 64 x 32 area)
 };
 
 struct HeliosPairs {
@@ -32,8 +32,20 @@ struct HeliosPairs {
     std::size_t dropped = 0;   // features the TM core dropped (template off the image)
 };
 
+// The Harris core's features of a frame, as the matcher takes them.
+std::vector<golden::TmFeature> helios_features(const cv::Mat& frame,
+                                               const HeliosFrontEndConfig& cfg = {});
+// The matcher from f to f+1 with its search offsets (`search`: global and per-feature
+// prediction, docs/tm.md section 1).
+HeliosPairs helios_match(const cv::Mat& frame_f, const cv::Mat& frame_f1,
+                         const std::vector<golden::TmFeature>& features,
+                         const golden::TmConfig& search = {});
+// Both, offsets 0.
 HeliosPairs helios_pairs(const cv::Mat& frame_f, const cv::Mat& frame_f1,
                          const HeliosFrontEndConfig& cfg = {});
+
+// A continuous CV_8UC1 image as the estimators' view of it (no copy: `m` must outlive it).
+sw::GrayView gray_view(const cv::Mat& m);
 
 // The references share OpenCV's Harris corners (cv::goodFeaturesToTrack with the Harris
 // response, k = 0.04, 3x3 blocks), as many as our front end found in the same frame.

@@ -52,6 +52,8 @@ public:
     // The seed advances per frame (config.seed + frame index) so frames sample independently
     // while the whole run stays reproducible.
     const HoverSample& push(std::span<const formats::tm::Pair> pairs);
+    // With the matcher's two images: the gradient refinement too (RansacConfig::gradient).
+    const HoverSample& push(std::span<const formats::tm::Pair> pairs, const ImagePair& images);
     const HoverSample& push(std::span<const PointPair> pairs);
     const RansacResult& last_ransac() const { return last_; }
     const HoverAccumulator& accumulator() const { return acc_; }

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "helios/formats/tm.hpp"
+#include "helios/sw/estimation/gradient_refine.hpp"
+#include "helios/sw/estimation/image.hpp"
 #include "helios/sw/estimation/types.hpp"
 
 namespace helios::sw {
@@ -41,9 +43,17 @@ struct RansacConfig {
     // Votes needed for an estimate, capped at the number of pairs (two pairs give an exact,
     // unverified estimate, which is what target mode relies on).
     int min_inliers = 3;
+    // Records only: a match whose minimum lies on the edge of its valid windows (a neighbour's
+    // nbr_valid bit clear) is not used: the true minimum may lie beyond the search area, and the
+    // edge window is merely the closest the core could look (docs/estimation.md 2.2).
+    bool reject_edge_minima = true;
     // Parabola refinement of (x2, y2) from the SSD neighbours first (records only: point pairs
-    // are used as given).
+    // are used as given). With images and gradient.enable, the inliers' final positions come
+    // from the gradient refinement, started at the parabola's.
     bool subpixel = true;
+    // Records with images only: each inlier refined on the pixels, then the least-squares fit
+    // over the refined inliers (docs/estimation.md 2.3).
+    GradientRefineConfig gradient;
     bool refine_lsq = true;             // least-squares fit over the inliers after the vote
     int refine_rounds = 3;              // refit / re-select inliers at most this many times
     uint64_t seed = 0x48454c494f53ull;  // "HELIOS"
@@ -60,6 +70,11 @@ struct RansacResult {
     int degenerate_samples = 0;        // of which skipped as degenerate
     int required_iterations = 0;       // the count the winning vote count asks for (H&Z)
     int best_iteration = 0;            // the sample (1-based) that won
+    std::size_t edge_rejected = 0;     // records left out: minimum on the edge of the valid windows
+    std::size_t refined = 0;           // inliers whose position the gradient refinement set
+    // The correspondence of every input pair as the estimate used it (records: parabola or
+    // integer position, replaced by the gradient refinement's where it ran).
+    std::vector<PointPair> points;
 
     bool ok() const { return status == RansacStatus::kOk; }
 };
@@ -73,10 +88,14 @@ int ransac_iterations_needed(double confidence, double inlier_ratio, int sample_
 // 0.0091, not 0.01, so 505 samples instead of 459). This is what kAdaptive uses.
 int ransac_iterations_needed(double confidence, std::size_t inliers, std::size_t pairs);
 
-// The template matcher's records: refined to sub-pixel positions if config.subpixel, then the
-// point-pair version. RansacResult::inliers index into `pairs` either way.
+// The template matcher's records: edge minima left out (config.reject_edge_minima), refined to
+// sub-pixel positions if config.subpixel, then the point-pair version, then (given the two
+// images and config.gradient.enable) the gradient refinement of the inliers and a refit.
+// RansacResult::inliers index into `pairs` either way.
 RansacResult estimate_similarity_ransac(std::span<const formats::tm::Pair> pairs,
                                         const RansacConfig& config = {});
+RansacResult estimate_similarity_ransac(std::span<const formats::tm::Pair> pairs,
+                                        const ImagePair& images, const RansacConfig& config = {});
 RansacResult estimate_similarity_ransac(std::span<const PointPair> pairs,
                                         const RansacConfig& config = {});
 
