@@ -694,7 +694,10 @@ int run_run(const RunOptions& opt) {
         j["harris"] = {{"threshold", st.harris_threshold}, {"nms", st.harris_nms}};
         j["features"] = st.features == sw::system::FeatureSource::kTemplateMatch ? "tm" : "pq";
         j["pq"] = {{"min_dist", st.pq_min_dist}};
-        j["tm"] = {{"search_dx", st.search_dx}, {"search_dy", st.search_dy}};
+        j["tm"] = {{"search_dx", st.search_dx},
+                   {"search_dy", st.search_dy},
+                   {"pred_a", st.pred_a},
+                   {"pred_b", st.pred_b}};
         const auto box = [](const sw::system::HsvBox& b) {
             return json{{"enable", b.enable},
                         {"h", {b.h_lo, b.h_hi}},

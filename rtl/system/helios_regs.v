@@ -52,6 +52,8 @@ module helios_regs #(
   output wire [10:0]         pq_min_dist_o,
   output wire [10:0]         search_dx_o,
   output wire [9:0]          search_dy_o,
+  output wire [15:0]         pred_a_o,         // TM_PRED_A / TM_PRED_B: the per-feature prediction
+  output wire [15:0]         pred_b_o,
   output wire [COLORS-1:0]   box_en_o,
   output wire [8*COLORS-1:0] h_lo_o,
   output wire [8*COLORS-1:0] h_hi_o,
@@ -202,6 +204,8 @@ module helios_regs #(
   reg [31:0] dist_q, dist_d;
   reg [31:0] dx_q, dx_d;
   reg [31:0] dy_q, dy_d;
+  reg [31:0] pa_q, pa_d;
+  reg [31:0] pb_q, pb_d;
   reg [31:0] div_q, div_d;
   reg [31:0] col_h_q [0:7];
   reg [31:0] col_s_q [0:7];
@@ -239,6 +243,8 @@ module helios_regs #(
     dist_d    = dist_q;
     dx_d      = dx_q;
     dy_d      = dy_q;
+    pa_d      = pa_q;
+    pb_d      = pb_q;
     div_d     = div_q;
     if (wr) begin
       case (ext({20'd0, wr_addr}))
@@ -251,6 +257,8 @@ module helios_regs #(
         REG_PQ_MIN_DIST:      dist_d    = merge(dist_q, wr_data, strb_mask & 32'h7FF);
         REG_TM_SEARCH_DX:     dx_d      = merge(dx_q, wr_data, strb_mask & 32'h7FF);
         REG_TM_SEARCH_DY:     dy_d      = merge(dy_q, wr_data, strb_mask & 32'h3FF);
+        REG_TM_PRED_A:        pa_d      = merge(pa_q, wr_data, strb_mask & 32'hFFFF);
+        REG_TM_PRED_B:        pb_d      = merge(pb_q, wr_data, strb_mask & 32'hFFFF);
         REG_UART_DIV:         div_d     = merge(div_q, wr_data, strb_mask & 32'hFFFF);
         default: ;
       endcase
@@ -270,6 +278,8 @@ module helios_regs #(
       dist_q    <= {21'd0, REG_PQ_MIN_DIST_MIN_DIST_RST};
       dx_q      <= 32'd0;
       dy_q      <= 32'd0;
+      pa_q      <= 32'd0;
+      pb_q      <= 32'd0;
       div_q     <= {16'd0, REG_UART_DIV_DIV_RST};
       for (c = 0; c < 8; c = c + 1) begin
         col_h_q[c] <= COL_H_RST;
@@ -286,6 +296,8 @@ module helios_regs #(
       dist_q    <= dist_d;
       dx_q      <= dx_d;
       dy_q      <= dy_d;
+      pa_q      <= pa_d;
+      pb_q      <= pb_d;
       div_q     <= div_d;
       if (wr && wr_is_col) begin
         case (wr_cofs[3:2])
@@ -429,6 +441,8 @@ module helios_regs #(
         REG_PQ_MIN_DIST:      rd_data = dist_q;
         REG_TM_SEARCH_DX:     rd_data = dx_q;
         REG_TM_SEARCH_DY:     rd_data = dy_q;
+        REG_TM_PRED_A:        rd_data = pa_q;
+        REG_TM_PRED_B:        rd_data = pb_q;
         REG_PAIRS_COUNT:      rd_data = {13'd0, pairs_count_i};
         REG_PAIRS_DROPPED:    rd_data = {13'd0, pairs_dropped_i};
         REG_PAIRS_ADDR:       rd_data = {12'd0, pairs_addr_i};
@@ -487,6 +501,7 @@ module helios_regs #(
         REG_FRAME_HEIGHT, REG_IRQ_STATUS, REG_IRQ_ENABLE, REG_HARRIS_THRESHOLD, REG_HARRIS_NMS,
         REG_HARRIS_FEATURES, REG_PQ_MIN_DIST, REG_TM_SEARCH_DX, REG_TM_SEARCH_DY,
         REG_PAIRS_COUNT, REG_PAIRS_DROPPED, REG_PAIRS_ADDR, REG_PAIRS_LOST, REG_PAIRS_FRAME,
+        REG_TM_PRED_A, REG_TM_PRED_B,
         REG_ERR_HARRIS,
         REG_ERR_TM, REG_ERR_STREAK, REG_ERR_PQ, REG_ERR_CLEAR, REG_CNT_FRAMES,
         REG_CNT_FEATURES, REG_CNT_PAIRS, REG_CNT_TM_DROPPED, REG_CNT_TM_OVERFLOW,
@@ -526,6 +541,8 @@ module helios_regs #(
   assign pq_min_dist_o      = dist_q[10:0];
   assign search_dx_o        = dx_q[10:0];
   assign search_dy_o        = dy_q[9:0];
+  assign pred_a_o           = pa_q[15:0];
+  assign pred_b_o           = pb_q[15:0];
   assign err_clear_o        = err_clear_q;
   assign uart_div_o         = div_q[15:0];
   assign irq_o              = |(irq_q & irq_en_q[5:0]);
@@ -537,7 +554,7 @@ module helios_regs #(
 
   wire unused_regs = ^{control_q[31:10], control_q[7:4], width_q[31:11], height_q[31:10],
                        irq_en_q[31:6], thr_q[31:13], nms_q[31:1], dist_q[31:11], dx_q[31:11],
-                       dy_q[31:10], div_q[31:16], wr_cofs[1:0], rd_cofs[1:0], wr_cofs[11:7],
+                       dy_q[31:10], pa_q[31:16], pb_q[31:16], div_q[31:16], wr_cofs[1:0], rd_cofs[1:0], wr_cofs[11:7],
                        rd_cofs[11:7]};
 
 endmodule

@@ -196,6 +196,18 @@ localparam integer REG_PAIRS_FRAME_LISTS_LSB = 0;
 localparam integer REG_PAIRS_FRAME_LISTS_W = 32;
 localparam [31:0] REG_PAIRS_FRAME_LISTS_RST = 32'd0;
 
+// TM_PRED_A (RW): per-feature search prediction: each feature's offset adds (A x - B y) / 2^16
+localparam integer REG_TM_PRED_A = 'h6c;
+localparam integer REG_TM_PRED_A_A_LSB = 0;
+localparam integer REG_TM_PRED_A_A_W = 16;
+localparam [15:0] REG_TM_PRED_A_A_RST = 16'd0;
+
+// TM_PRED_B (RW): per-feature search prediction: each feature's offset adds (B x + A y) / 2^16
+localparam integer REG_TM_PRED_B = 'h70;
+localparam integer REG_TM_PRED_B_B_LSB = 0;
+localparam integer REG_TM_PRED_B_B_W = 16;
+localparam [15:0] REG_TM_PRED_B_B_RST = 16'd0;
+
 // COLOR0_H (RW): color box: hue and enable
 localparam integer REG_COLOR_H = 'h80;
 localparam integer REG_COLOR_H_H_LO_LSB = 0;

@@ -95,6 +95,8 @@ module helios_top #(
   wire [10:0]         pq_min_dist;
   wire [10:0]         search_dx;
   wire [9:0]          search_dy;
+  wire [15:0]         pred_a;
+  wire [15:0]         pred_b;
   wire [COLORS-1:0]   box_en;
   wire [8*COLORS-1:0] h_lo, h_hi, s_lo, s_hi, v_lo, v_hi;
   wire [3:0]          err_clear;
@@ -171,6 +173,8 @@ module helios_top #(
     .pq_min_dist_o     (pq_min_dist),
     .search_dx_o       (search_dx),
     .search_dy_o       (search_dy),
+    .pred_a_o          (pred_a),
+    .pred_b_o          (pred_b),
     .box_en_o          (box_en),
     .h_lo_o            (h_lo),
     .h_hi_o            (h_hi),
@@ -563,6 +567,8 @@ module helios_top #(
     .height_i          (height),
     .search_dx_i       (search_dx),
     .search_dy_i       (search_dy),
+    .pred_a_i          (pred_a),
+    .pred_b_i          (pred_b),
     .err_clear_i       (err_clear[REG_ERR_CLEAR_TM_LSB]),
     .done_o            (),
     .done_pairs_o      (),

@@ -16,6 +16,7 @@ add_executable(test_sw_estimation
     tests/test_types.cpp
     tests/test_two_point.cpp
     tests/test_subpixel.cpp
+    tests/test_gradient_refine.cpp
     tests/test_ransac.cpp
     tests/test_ransac_vs_opencv.cpp)
 target_link_libraries(test_sw_estimation PRIVATE helios_sw_estimation helios_sw_testing

@@ -73,7 +73,9 @@ sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565
             f.reserve(prev_features_.size());
             for (const formats::Feature& p : prev_features_)
                 f.push_back({static_cast<int>(p.x), static_cast<int>(p.y)});
-            TmFrame m = tm_match(prev_gray_, gray, f, {settings_.search_dx, settings_.search_dy});
+            TmFrame m = tm_match(prev_gray_, gray, f,
+                                 {settings_.search_dx, settings_.search_dy, settings_.pred_a,
+                                  settings_.pred_b});
             out.pairs = PairList{std::move(m.pairs), m.dropped};
         }
     } else {
@@ -89,6 +91,7 @@ sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565
         out.streaks = std::move(s);
     }
 
+    before_prev_gray_ = prev_gray_;
     prev_gray_ = gray;
     // The matcher gets every frame but only the features of frames it serves (docs/system.md):
     // after a priority-queue frame it matches an empty list.
@@ -96,6 +99,18 @@ sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565
         prev_features_ = std::move(features);
     else
         prev_features_.clear();
+    return out;
+}
+
+std::array<sw::system::GrayImage, 2> GoldenDevice::matcher_images() {
+    std::array<sw::system::GrayImage, 2> out;
+    if (before_prev_gray_.empty()) return out;
+    const cv::Mat* src[2] = {&before_prev_gray_, &prev_gray_};
+    for (int i = 0; i < 2; ++i) {
+        out[i].width = src[i]->cols;
+        out[i].height = src[i]->rows;
+        out[i].pixels.assign(src[i]->datastart, src[i]->dataend);
+    }
     return out;
 }
 

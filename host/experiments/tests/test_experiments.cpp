@@ -18,6 +18,7 @@
 #include "helios/experiments/runner.hpp"
 #include "helios/experiments/scene.hpp"
 #include "helios/golden/tm.hpp"
+#include "helios/sw/estimation/search_prediction.hpp"
 
 namespace hx = helios::experiments;
 namespace sw = helios::sw;
@@ -28,8 +29,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const cv::Size kFrame{640, 480};
 const sw::Point2 kCentre{319.5, 239.5};
 
-cv::Mat load_source() {
-    const std::string path = std::string(HELIOS_OPENCV_SAMPLE_DATA) + "/aloeL.jpg";
+cv::Mat load_source(const std::string& name = "aloeL.jpg") {
+    const std::string path = std::string(HELIOS_OPENCV_SAMPLE_DATA) + "/" + name;
     cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
     if (m.empty()) ADD_FAILURE() << "cannot read " << path << " (package opencv-doc)";
     return m;
@@ -107,15 +108,41 @@ TEST(Motion, EveryStepStaysInsideTheTemplateMatchingSearchArea) {
     }
 }
 
+TEST(Motion, TheFastRotationLeavesTheSearchAreaWithoutPrediction) {
+    // At the 4-degree peak the corners move 22 px vertically, the area reaches 12 rows; the
+    // matcher's per-feature offsets for the same step leave at most a pixel (their rounding).
+    double my = 0.0, residual = 0.0;
+    for (const auto& s : hx::build_motion(kCentre, hx::fast_rotation().legs).steps) {
+        my = std::max(my, max_corner_shift(s).second);
+        const sw::SearchPrediction p = sw::search_prediction(s);
+        for (const sw::Point2 c : {sw::Point2{3, 3}, sw::Point2{636, 3}, sw::Point2{3, 476},
+                                   sw::Point2{636, 476}}) {
+            const helios::golden::TmOffset o = helios::golden::tm_offset(
+                {static_cast<int>(c.x), static_cast<int>(c.y)}, {p.dx, p.dy, p.a, p.b});
+            const sw::Point2 q = s.apply(c);
+            residual = std::max({residual, std::abs(c.x + o.dx - q.x), std::abs(c.y + o.dy - q.y)});
+        }
+    }
+    EXPECT_GT(my, 20.0);
+    EXPECT_LE(residual, 1.0);
+}
+
 TEST(Scene, NoFrameOfAnyExperimentShowsTheSourceBorder) {
     const cv::Mat src = load_source();
     ASSERT_FALSE(src.empty());
-    for (const hx::Experiment& e :
-         {hx::thesis_rotation(), hx::thesis_scale(), hx::thesis_translation()}) {
-        const hx::Scene scene(src, kFrame, e.view_scale);
+    std::vector<hx::Experiment> all{hx::thesis_rotation(),      hx::thesis_scale(),
+                                    hx::thesis_translation(),   hx::subpixel_translation(),
+                                    hx::fast_rotation(),        hx::zoom(),
+                                    hx::wander()};
+    for (const std::string& p : hx::extra_photographs())
+        for (hx::Experiment& e : hx::photo_experiments(p)) all.push_back(std::move(e));
+    for (const hx::Experiment& e : all) {
+        const cv::Mat img = load_source(e.source);
+        ASSERT_FALSE(img.empty()) << e.source;
+        const hx::Scene scene(img, {e.frame_width, e.frame_height}, e.view_scale);
         sw::Similarity c;
         std::size_t k = 0;
-        for (const auto& s : hx::build_motion(scene.frame_centre(), e.legs).steps) {
+        for (const auto& s : hx::build_motion(scene.frame_centre(), e.legs, e.ramp_fraction).steps) {
             c = s.compose(c);
             ++k;
             ASSERT_TRUE(scene.covers(c)) << e.name << " frame " << k;
@@ -226,7 +253,7 @@ TEST(Pipelines, AnIntegerShiftIsFoundExactlyByEveryFrontEnd) {
 namespace {
 
 hx::ExperimentResult run_short(const hx::Experiment& e) {
-    const cv::Mat src = load_source();
+    const cv::Mat src = load_source(e.source);
     if (src.empty()) return {};
     hx::ExperimentResult r = hx::run_experiment(e, src);
     hx::print_result_table(std::cout, r);
@@ -254,6 +281,9 @@ TEST(ShortExperiment, Rotation) {
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     // Pyramidal LK is better here (0.011 % against 0.032 %): not asserted the other way round.
     EXPECT_LT(err(r, hx::Method::kOpenCvLk), 0.0135);  // measured 0.0108 %, +25%
+    // The default chain: measured 0.021 %, +25%; LK's lead remains (docs/estimation.md 9.7).
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.027);
+    EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kBoth));
 }
 
 TEST(ShortExperiment, Scale) {
@@ -263,6 +293,8 @@ TEST(ShortExperiment, Scale) {
     EXPECT_LT(err(r, hx::Method::kBoth), 0.121);  // measured 0.0968 %, +25%
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.072);  // measured 0.057 %, +25%
+    EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));
 }
 
 TEST(ShortExperiment, Translation) {
@@ -277,4 +309,89 @@ TEST(ShortExperiment, Translation) {
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kSubpixel));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));
+    // The default chain: measured 0.056 % (0.06 px of 112.5), +25%; LK measures 0.036 %.
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.070);
+}
+
+// Beyond the thesis (docs/estimation.md 9.6): the biases the previous chain had and the default
+// chain removes, and the comparison with pyramidal LK. Bounds: the measured figure + 25 %.
+namespace {
+
+// The default chain's per-frame errors are at most LK's plus 25 %: the accumulated figure
+// cannot hide errors that cancel.
+void expect_step_errors_like_lk(const hx::ExperimentResult& r) {
+    const hx::StepErrors& d = r.at(hx::Method::kDefault).rms;
+    const hx::StepErrors& lk = r.at(hx::Method::kOpenCvLk).rms;
+    EXPECT_LT(d.rotation_deg, 1.25 * lk.rotation_deg);
+    EXPECT_LT(d.scale_pct, 1.25 * lk.scale_pct);
+    EXPECT_LT(d.translation_px, 1.25 * lk.translation_px);
+}
+
+}  // namespace
+
+TEST(ShortExperiment, SubpixelTranslation) {
+    const hx::ExperimentResult r = run_short(hx::subpixel_translation(true));
+    ASSERT_EQ(r.frames, 48u);
+    EXPECT_NEAR(r.truth[0].total, 120.0, 1e-9);
+    EXPECT_NEAR(r.truth[1].total, 36.0, 1e-9);
+    // Pixel-locking: 0.75 px every frame, the parabola leaves 24 % of the y motion out (measured
+    // 24.15 %, bound 25 % below); the gradient refinement 2.60 %, LK 2.41 %: every estimator
+    // loses about 0.02 px a frame on these frames (docs/estimation.md 9.7).
+    EXPECT_GT(err(r, hx::Method::kBoth, 1), 18.1);
+    EXPECT_LT(err(r, hx::Method::kDefault, 0), 0.041);  // measured 0.033 %
+    EXPECT_LT(err(r, hx::Method::kDefault, 1), 3.25);   // measured 2.60 %
+    EXPECT_LT(err(r, hx::Method::kDefault, 1), 1.25 * err(r, hx::Method::kOpenCvLk, 1));
+    expect_step_errors_like_lk(r);
+}
+
+TEST(ShortExperiment, FastRotation) {
+    const hx::ExperimentResult r = run_short(hx::fast_rotation(true));
+    EXPECT_NEAR(r.truth[0].total, 60.0, 1e-9);
+    // The corners leave the search area: the previous chain takes edge minima as matches and
+    // under-turns (measured 0.464 %, bound 25 % below); the default chain 0.002 %, LK 0.027 %.
+    EXPECT_GT(err(r, hx::Method::kBoth), 0.348);
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.01);  // measured 0.002 %, bound 0.01 %
+    EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));
+    expect_step_errors_like_lk(r);
+}
+
+TEST(ShortExperiment, Zoom) {
+    const hx::ExperimentResult r = run_short(hx::zoom(true));
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.043);  // measured 0.034 %
+    EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));  // LK 0.169 %
+    expect_step_errors_like_lk(r);
+}
+
+TEST(ShortExperiment, WanderWithNoise) {
+    const hx::ExperimentResult r = run_short(hx::wander(true));
+    ASSERT_EQ(r.experiment.quantities.size(), 4u);
+    // Measured: rotation 0.040 %, scale 0.018 %, x 0.124 %, y 0.211 % (LK 0.041, 0.154, 0.115,
+    // 1.098 %).
+    EXPECT_LT(err(r, hx::Method::kDefault, 0), 0.050);
+    EXPECT_LT(err(r, hx::Method::kDefault, 1), 0.023);
+    EXPECT_LT(err(r, hx::Method::kDefault, 2), 0.155);
+    EXPECT_LT(err(r, hx::Method::kDefault, 3), 0.264);
+    EXPECT_LT(err(r, hx::Method::kDefault, 1), err(r, hx::Method::kOpenCvLk, 1));
+    EXPECT_LT(err(r, hx::Method::kDefault, 3), err(r, hx::Method::kOpenCvLk, 3));
+    expect_step_errors_like_lk(r);
+}
+
+// The four on another photograph at 320 x 240 (graf1.png of opencv-doc).
+TEST(ShortExperiment, OtherPhotograph) {
+    const std::vector<hx::Experiment> es = hx::photo_experiments("graf1.png", true);
+    ASSERT_EQ(es.size(), 4u);
+    // Measured (default / LK): sub-pixel x 0.023 / 0.021 %, y 1.381 / 1.339 %; fast rotation
+    // 0.027 / 0.505 %; zoom 0.009 / 0.078 %; wander rotation 0.053 / 0.172 %, scale 0.329 /
+    // 1.212 %, x 0.228 / 0.750 %, y 0.196 / 0.869 %.
+    const std::vector<std::vector<double>> bound{
+        {0.029, 1.73}, {0.034}, {0.012}, {0.067, 0.412, 0.285, 0.245}};
+    for (std::size_t i = 0; i < es.size(); ++i) {
+        const hx::ExperimentResult r = run_short(es[i]);
+        for (std::size_t q = 0; q < bound[i].size(); ++q)
+            EXPECT_LT(err(r, hx::Method::kDefault, q), bound[i][q]) << es[i].name << " " << q;
+        if (i > 0)
+            for (std::size_t q = 0; q < bound[i].size(); ++q)
+                EXPECT_LT(err(r, hx::Method::kDefault, q), err(r, hx::Method::kOpenCvLk, q))
+                    << es[i].name << " " << q;
+    }
 }

@@ -2,11 +2,12 @@
 // The main loop per frame: configure, process, estimate, decide the mode, send the setpoints.
 #include "helios/sw/system/firmware.hpp"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "helios/sw/estimation/subpixel.hpp"
+#include "helios/sw/estimation/two_point_similarity.hpp"
 #include "helios/sw/pq/correlate.hpp"
 
 namespace helios::sw::system {
@@ -30,6 +31,12 @@ FrameRecord Firmware::step(std::span<const uint16_t> rgb565, int width, int heig
     Settings s = cfg_.settings;
     s.width = width;
     s.height = height;
+    if (cfg_.predict_search) {
+        s.search_dx = next_search_.dx;
+        s.search_dy = next_search_.dy;
+        s.pred_a = next_search_.a;
+        s.pred_b = next_search_.b;
+    }
     // Registers are written only when something changed, as firmware would between frames.
     if (!configured_ || *configured_ != s) {
         device_.configure(s);
@@ -43,6 +50,7 @@ FrameRecord Firmware::step(std::span<const uint16_t> rgb565, int width, int heig
     run_track(rec.hw, rec);
     decide_mode(rec);
     send_setpoint(rec);
+    next_search_ = predicted_search(rec);
     ++frame_;
     return rec;
 }
@@ -51,10 +59,13 @@ void Firmware::run_hover(const HardwareFrame& hw, FrameRecord& rec) {
     HoverRecord& h = rec.hover;
     if (hw.pairs) {
         h.ran = true;
-        h.points = cfg_.ransac.subpixel ? refine_subpixel(hw.pairs->pairs)
-                                        : integer_points(hw.pairs->pairs);
-        // The records (not the points) go in, so RANSAC refines them itself exactly as above.
-        hover_.push(std::span<const formats::tm::Pair>(hw.pairs->pairs));
+        // The gradient refinement reads its windows from the matcher's two images.
+        std::array<GrayImage, 2> im;
+        if (cfg_.ransac.gradient.enable) im = device_.matcher_images();
+        const ImagePair images{{im[0].pixels, im[0].width, im[0].height},
+                               {im[1].pixels, im[1].width, im[1].height}};
+        hover_.push(std::span<const formats::tm::Pair>(hw.pairs->pairs), images);
+        h.points = hover_.last_ransac().points;
     } else if (hw.list) {
         // Thesis 3.4.1: the priority queue's list of this frame correlated with the previous
         // one by minimum distance; the first list has nothing to pair with.
@@ -80,6 +91,26 @@ void Firmware::run_hover(const HardwareFrame& hw, FrameRecord& rec) {
     h.inliers = r.inliers;
     h.sample = hover_.accumulator().last();
     h.hold_pose = h.sample.cumulative.compose(hold_origin_.inverse());
+}
+
+SearchPrediction Firmware::predicted_search(const FrameRecord& rec) const {
+    if (!cfg_.predict_search) return {};
+    // Constant velocity: the next frame pair moves as the last did. In target mode the target's
+    // dots say it best (each one's filtered position plus the velocity its filter used, eq.
+    // 5.14), as long as they are far enough apart to fix a rotation.
+    if (rec.mode == Mode::kTrack) {
+        const auto& d = rec.track.target.dots;
+        if (d[0].valid && d[1].valid) {
+            const auto ahead = [](const DotEstimate& e) {
+                return pair_from_points(e.position, {e.position.x + e.velocity.x,
+                                                     e.position.y + e.velocity.y});
+            };
+            if (const auto s = similarity_from_two_pairs(ahead(d[0]), ahead(d[1]), 2.0))
+                return search_prediction(*s);
+        }
+    }
+    if (rec.hover.estimate) return search_prediction(*rec.hover.estimate);
+    return {};
 }
 
 void Firmware::run_track(const HardwareFrame& hw, FrameRecord& rec) {

@@ -40,6 +40,9 @@ void validate(const Settings& s) {
         fail("search offset (" + std::to_string(s.search_dx) + ", " + std::to_string(s.search_dy) +
              ") does not fit " + std::to_string(hr::TmSearchDx::width) + " / " +
              std::to_string(hr::TmSearchDy::width) + " signed bits");
+    if (!fits_signed(s.pred_a, hr::TmPred::width) || !fits_signed(s.pred_b, hr::TmPred::width))
+        fail("search prediction (" + std::to_string(s.pred_a) + ", " + std::to_string(s.pred_b) +
+             ") does not fit " + std::to_string(hr::TmPred::width) + " signed bits");
     for (const HsvBox& b : s.colors)
         if (b.h_lo > 179 || b.h_hi > 179) fail("a color box's hue is outside 0..179");
 }

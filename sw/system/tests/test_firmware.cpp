@@ -37,6 +37,7 @@ public:
         pending.insert(pending.end(), b.begin(), b.end());
     }
     std::vector<uint8_t> received_link() override { return std::exchange(pending, {}); }
+    std::array<GrayImage, 2> matcher_images() override { return {}; }
 
 private:
     uint64_t processed = 0;
@@ -54,6 +55,9 @@ PairList pairs_of(const Similarity& s) {
             p.y = static_cast<uint32_t>(y);
             p.x2 = static_cast<uint32_t>(std::lround(q.x));
             p.y2 = static_cast<uint32_t>(std::lround(q.y));
+            // Every neighbour a valid window with the same SSD: a minimum inside the area.
+            p.nbr_valid = helios::formats::tm::kNbrAll;
+            p.ssd_nbr = {100, 100, 100, 100};
             l.pairs.push_back(p);
         }
     return l;

@@ -73,6 +73,8 @@ struct RtlDevice::Impl {
     std::optional<Settings> written;  // what the registers hold
     uint64_t frames = 0;              // process() calls
     uint64_t hw_frames = 0;           // frames since the hardware's last (soft) reset
+    // The sizes of the hardware's last two frames, older first (the matcher's image pair).
+    std::array<std::pair<int, int>, 2> sizes{};
     uint64_t reads = 0;
 };
 
@@ -110,6 +112,10 @@ void RtlDevice::configure(const Settings& s) {
     put(hr::kTmSearchDy,
         static_cast<uint32_t>(hr::TmSearchDy::put(static_cast<uint32_t>(s.search_dy))),
         &Settings::search_dy);
+    put(hr::kTmPredA, static_cast<uint32_t>(hr::TmPred::put(static_cast<uint32_t>(s.pred_a))),
+        &Settings::pred_a);
+    put(hr::kTmPredB, static_cast<uint32_t>(hr::TmPred::put(static_cast<uint32_t>(s.pred_b))),
+        &Settings::pred_b);
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
     const uint32_t control = static_cast<uint32_t>(
         hr::ControlHarrisEn::put(1) | hr::ControlTmEn::put(tm ? 1 : 0) |
@@ -142,6 +148,7 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
                                     std::to_string(s.height) + " setting");
     const uint64_t k = d.frames++;
     const uint64_t hk = d.hw_frames++;
+    d.sizes = {d.sizes[1], {s.width, s.height}};
     if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
 
@@ -229,6 +236,33 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     out.cycles = stats_.cycles;
     if (!d.opt.trace_path.empty() && k == d.opt.trace_last) d.sim.close_trace();
     if (!d.sram.ok()) throw std::runtime_error("rtl device: " + d.sram.error());
+    return out;
+}
+
+std::array<sw::system::GrayImage, 2> RtlDevice::matcher_images() {
+    Impl& d = *impl_;
+    std::array<sw::system::GrayImage, 2> out;
+    if (d.hw_frames < 2) return out;
+    namespace fs = formats::sram;
+    for (std::size_t i = 0; i < 2; ++i) {
+        // Image n of the hardware is in slot n mod 2^kRingSlotsLog2, word {slot, y, x / 4},
+        // pixel x in byte x mod 4 (docs/tm.md section 4).
+        const uint64_t n = d.hw_frames - 2 + i;
+        const uint32_t base =
+            static_cast<uint32_t>(n % (uint64_t{1} << fs::kRingSlotsLog2)) * fs::kSlotWords;
+        const auto [w, h] = d.sizes[i];
+        out[i].width = w;
+        out[i].height = h;
+        out[i].pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const uint32_t word = d.sram.word(base + static_cast<uint32_t>(y) * fs::kRowWords +
+                                                  static_cast<uint32_t>(x) / 4u);
+                out[i].pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                              static_cast<std::size_t>(x)] =
+                    static_cast<uint8_t>(word >> (8 * (x % 4)));
+            }
+    }
     return out;
 }
 

@@ -76,6 +76,8 @@ inline constexpr uint32_t kPairsDropped = 0x05C;
 inline constexpr uint32_t kPairsAddr = 0x060;
 inline constexpr uint32_t kPairsLost = 0x064;
 inline constexpr uint32_t kPairsFrame = 0x068;
+inline constexpr uint32_t kTmPredA = 0x06C;
+inline constexpr uint32_t kTmPredB = 0x070;
 inline constexpr uint32_t kColorBase = 0x080;  // color c: kColorBase + c * kColorStride + 0/4/8
 constexpr uint32_t color_h(unsigned c) {
     return kColorBase + c * kColorStride + 0x0;
@@ -144,6 +146,7 @@ using Count19 = Field<0, 19>;
 using PqMinDist = Field<0, 11>;
 using TmSearchDx = Field<0, 11>;
 using TmSearchDy = Field<0, 10>;
+using TmPred = Field<0, 16>;  // helios::formats::tm::kPredBits, Q0.16
 using SramAddr = Field<0, 20>;
 using ColorLo = Field<0, 8>;
 using ColorHi = Field<8, 8>;
@@ -226,6 +229,10 @@ inline constexpr std::array kTmSearchDxFields{
     field<TmSearchDx>("DX", 0, "signed search-centre offset in x (feature prediction)")};
 inline constexpr std::array kTmSearchDyFields{
     field<TmSearchDy>("DY", 0, "signed search-centre offset in y")};
+inline constexpr std::array kTmPredAFields{
+    field<TmPred>("A", 0, "signed Q0.16: scale cos(theta) - 1 of the predicted step")};
+inline constexpr std::array kTmPredBFields{
+    field<TmPred>("B", 0, "signed Q0.16: scale sin(theta) of the predicted step")};
 inline constexpr std::array kPairsCountFields{
     field<Count19>("COUNT", 0, "pairs of the last list (the marker's count)")};
 inline constexpr std::array kPairsDroppedFields{
@@ -342,6 +349,10 @@ inline constexpr auto kRegisters = [] {
         RegDesc{"PAIRS_ADDR", kPairsAddr, Access::kRO, kPairsAddrFields, "last pair list"},
         RegDesc{"PAIRS_LOST", kPairsLost, Access::kRO, kPairsLostFields, "last pair list"},
         RegDesc{"PAIRS_FRAME", kPairsFrame, Access::kRO, kPairsFrameFields, "last pair list"},
+        RegDesc{"TM_PRED_A", kTmPredA, Access::kRW, kTmPredAFields,
+                "per-feature search prediction: each feature's offset adds (A x - B y) / 2^16"},
+        RegDesc{"TM_PRED_B", kTmPredB, Access::kRW, kTmPredBFields,
+                "per-feature search prediction: each feature's offset adds (B x + A y) / 2^16"},
     };
     constexpr std::array tail{
         RegDesc{"ERR_HARRIS", kErrHarris, Access::kRO, kErrFrameFields, "Harris frame_err_o"},

@@ -17,6 +17,7 @@ namespace helios::formats::sram {
 inline constexpr unsigned kAddrBits = 20;
 inline constexpr unsigned kRingSlotsLog2 = 2;
 inline constexpr uint32_t kSlotWords = 1u << 17;
+inline constexpr uint32_t kRowWords = 1u << 8;  // x[9:2]: the words of one image row in a slot
 inline constexpr uint32_t kPairBank0 = 0x80000;
 inline constexpr uint32_t kPairBankWords = 0x10000;
 inline constexpr uint32_t kPairBanks = 2;

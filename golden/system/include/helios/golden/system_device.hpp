@@ -29,6 +29,7 @@ public:
     std::string name() const override { return "golden"; }
     void configure(const sw::system::Settings& settings) override;
     sw::system::HardwareFrame process(std::span<const uint16_t> rgb565) override;
+    std::array<sw::system::GrayImage, 2> matcher_images() override;
     void send_link(std::span<const uint8_t> bytes) override;
     std::vector<uint8_t> received_link() override;
 
@@ -45,6 +46,7 @@ private:
     std::array<sw::system::HsvBox, 2> label_boxes_{};
     // The template matcher's memory: the previous frame and its features.
     cv::Mat prev_gray_;
+    cv::Mat before_prev_gray_;  // the frame before prev_gray_ (matcher_images' earlier image)
     std::vector<formats::Feature> prev_features_;
     std::vector<uint8_t> link_;
 };

@@ -52,6 +52,10 @@ struct Settings {
     uint32_t pq_min_dist = 12;  // priority queue: minimum Manhattan distance
     int search_dx = 0;          // template matcher: search-centre offset (feature prediction)
     int search_dy = 0;
+    // Template matcher: per-feature prediction, Q0.16 (docs/tm.md section 1; a feature at (x, y)
+    // is searched about (x, y) + (search_dx, search_dy) + [pred_a -pred_b; pred_b pred_a] (x, y)).
+    int pred_a = 0;
+    int pred_b = 0;
     bool color_enable = true;  // the colour path (HSV, thresholds, streaks)
     std::array<HsvBox, 2> colors{kRedBox, kCyanBox};
     friend bool operator==(const Settings&, const Settings&) = default;
@@ -67,6 +71,14 @@ struct PairList {
     std::vector<formats::tm::Pair> pairs;
     uint32_t dropped = 0;  // features whose template or search area left the image
     friend bool operator==(const PairList&, const PairList&) = default;
+};
+
+// One gray image as the template matcher stored it (row-major, width x height pixels).
+struct GrayImage {
+    int width = 0;
+    int height = 0;
+    std::vector<uint8_t> pixels;
+    friend bool operator==(const GrayImage&, const GrayImage&) = default;
 };
 
 // Sticky error flags and counters as software reads them after a frame.
@@ -109,6 +121,11 @@ public:
     // One camera frame (RGB565, raster order, settings.width x settings.height): the hardware
     // processes it and software collects what its interrupts announced.
     virtual HardwareFrame process(std::span<const uint16_t> rgb565) = 0;
+    // The template matcher's two images of the last frame pair, read from its SRAM ring the way
+    // software reads them through its memory port: {the previous frame (the features' image),
+    // the frame just processed (the search image)}. Both empty before the second frame. The
+    // gradient refinement of the motion estimate reads its windows from them.
+    virtual std::array<GrayImage, 2> matcher_images() = 0;
     // The autopilot's serial line: bytes handed to the transmitter, and what arrived at the
     // other end since the last call (a serial line may still be sending earlier bytes: the
     // main loop never waits for them).

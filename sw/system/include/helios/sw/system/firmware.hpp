@@ -10,6 +10,7 @@
 #include "helios/sw/color/components.hpp"
 #include "helios/sw/estimation/hover.hpp"
 #include "helios/sw/estimation/ransac.hpp"
+#include "helios/sw/estimation/search_prediction.hpp"
 #include "helios/sw/link/setpoints.hpp"
 #include "helios/sw/system/device.hpp"
 #include "helios/sw/system/record.hpp"
@@ -34,6 +35,11 @@ struct FirmwareConfig {
     Mode start_mode = Mode::kHover;
     ModeSwitching switching;
     RansacConfig ransac;                 // sw/estimation defaults
+    // Place every feature's search area where the last estimate predicts it (docs/estimation.md
+    // 2.5): hover mode from the last frame pair's step, target mode from the Kalman filters'
+    // dots. When on, it sets the template matcher's offset and prediction registers and
+    // settings.search_dx / search_dy / pred_a / pred_b are not used.
+    bool predict_search = true;
     color::ComponentOptions components;  // 8-connectivity, every component kept
     TargetConfig target;                 // SORT, Kalman, undistortion, dot minimum mass
     SetpointGains gains;                 // sw/link defaults
@@ -59,6 +65,7 @@ private:
     void run_track(const HardwareFrame& hw, FrameRecord& rec);
     void decide_mode(FrameRecord& rec);
     void send_setpoint(FrameRecord& rec);
+    SearchPrediction predicted_search(const FrameRecord& rec) const;
 
     Device& device_;
     FirmwareConfig cfg_;
@@ -67,6 +74,7 @@ private:
     Mode mode_;
     HoverEstimator hover_;
     Similarity hold_origin_;  // cumulative pose (frame 0 -> frame) where hover was entered
+    SearchPrediction next_search_;  // the matcher's prediction registers for the next frame
     std::optional<std::vector<formats::Feature>> prev_list_;  // priority queue: frame k-1's list
     TargetTracker target_;
     int seen_both_run_ = 0;  // consecutive frames with both dots segmented

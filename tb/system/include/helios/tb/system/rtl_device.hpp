@@ -42,6 +42,9 @@ public:
     std::string name() const override { return "rtl"; }
     void configure(const sw::system::Settings& settings) override;
     sw::system::HardwareFrame process(std::span<const uint16_t> rgb565) override;
+    // Read from the SRAM model's image ring (docs/tm.md section 4), as software would through its
+    // memory port.
+    std::array<sw::system::GrayImage, 2> matcher_images() override;
     void send_link(std::span<const uint8_t> bytes) override;
     std::vector<uint8_t> received_link() override;
 
