@@ -130,9 +130,9 @@ TEST(TmPredict, RandomMatchGolden) {
     Count n;
     for (int i = 0; i < 200'000; ++i) {
         const TmFeature f{static_cast<int>(rng() % 1024), static_cast<int>(rng() % 512)};
-        const TmConfig c{static_cast<int>(rng() % 2048) - 1024, static_cast<int>(rng() % 1024) - 512,
-                         static_cast<int>(rng() % 65536) - 32768,
-                         static_cast<int>(rng() % 65536) - 32768};
+        const TmConfig c{
+            static_cast<int>(rng() % 2048) - 1024, static_cast<int>(rng() % 1024) - 512,
+            static_cast<int>(rng() % 65536) - 32768, static_cast<int>(rng() % 65536) - 32768};
         check(p, f, c, n);
     }
     EXPECT_EQ(n.failures, 0u);

@@ -175,8 +175,8 @@ TEST_P(TmStall, SmallImagesSyntheticBitExact) {
 // The per-feature search prediction (tm_predict, docs/tm.md section 1) for a motion made with
 // moved(): the similarity's linear part minus the identity in Q0.16, its translation rounded.
 TmConfig prediction_of(const cv::Mat& m, double angle, double scale, double dx, double dy) {
-    const cv::Mat t = cv::getRotationMatrix2D(cv::Point2f(m.cols / 2.0f, m.rows / 2.0f), angle,
-                                              scale);
+    const cv::Mat t =
+        cv::getRotationMatrix2D(cv::Point2f(m.cols / 2.0f, m.rows / 2.0f), angle, scale);
     // [alpha beta; -beta alpha]: a = alpha - 1, b = -beta in [a -b; b a].
     const double alpha = t.at<double>(0, 0), beta = t.at<double>(0, 1);
     return {static_cast<int>(std::lround(t.at<double>(0, 2) + dx)),

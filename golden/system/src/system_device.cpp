@@ -73,9 +73,9 @@ sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565
             f.reserve(prev_features_.size());
             for (const formats::Feature& p : prev_features_)
                 f.push_back({static_cast<int>(p.x), static_cast<int>(p.y)});
-            TmFrame m = tm_match(prev_gray_, gray, f,
-                                 {settings_.search_dx, settings_.search_dy, settings_.pred_a,
-                                  settings_.pred_b});
+            TmFrame m = tm_match(
+                prev_gray_, gray, f,
+                {settings_.search_dx, settings_.search_dy, settings_.pred_a, settings_.pred_b});
             out.pairs = PairList{std::move(m.pairs), m.dropped};
         }
     } else {

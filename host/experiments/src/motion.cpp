@@ -152,8 +152,8 @@ std::string suffix(bool shortened) {
 // estimator's bias towards whole pixels adds up instead of averaging out over frames.
 Experiment subpixel_translation_at(double per_frame_x, double per_frame_y, std::size_t frames,
                                    int legs) {
-    Experiment e = make("sub-pixel translation", {Quantity::kTranslationX, Quantity::kTranslationY},
-                        1.0);
+    Experiment e =
+        make("sub-pixel translation", {Quantity::kTranslationX, Quantity::kTranslationY}, 1.0);
     e.ramp_fraction = 0.0;
     const double fx = static_cast<double>(frames);
     for (int i = 0; i < legs; ++i) {
@@ -208,10 +208,10 @@ Experiment zoom(bool shortened) {
 }
 
 Experiment wander(bool shortened) {
-    Experiment e = make("wander",
-                        {Quantity::kRotation, Quantity::kScale, Quantity::kTranslationX,
-                         Quantity::kTranslationY},
-                        0.9);
+    Experiment e = make(
+        "wander",
+        {Quantity::kRotation, Quantity::kScale, Quantity::kTranslationX, Quantity::kTranslationY},
+        0.9);
     e.noise_sigma = 2.0;
     // Rotation, scale and translation at once, every leg a different mix and direction; at 0.9
     // the smallest scale (0.95) still keeps the turned frame inside aloeL.

@@ -43,8 +43,7 @@ void print_result_table(std::ostream& os, const ExperimentResult& r) {
     const Experiment& e = r.experiment;
     os << "**" << e.name << ":** " << e.source << " at " << e.frame_width << "x" << e.frame_height
        << ", view " << fmt("%.2f", e.view_scale) << ", " << r.frames << " frame pairs, "
-       << e.legs.size() << " legs"
-       << (e.ramp_fraction > 0.0 ? "" : ", constant speed")
+       << e.legs.size() << " legs" << (e.ramp_fraction > 0.0 ? "" : ", constant speed")
        << (e.noise_sigma > 0.0 ? ", sensor noise sigma " + fmt("%.1f", e.noise_sigma) : "")
        << "; true totals";
     for (std::size_t j = 0; j < e.quantities.size(); ++j)
@@ -61,9 +60,9 @@ void print_result_table(std::ostream& os, const ExperimentResult& r) {
     for (std::size_t j = 0; j < e.quantities.size(); ++j) os << "---:|---:|---:|";
     os << "---:|---:|---:|---:|---:|---:|\n";
     if (e.thesis_truth > 0.0) {
-        os << "| thesis (Fig. 4.1, its own sequence: truth " << fmt(value_format(e.quantities[0]),
-                                                                  e.thesis_truth)
-           << ") | " << fmt(value_format(e.quantities[0]), e.thesis_estimate) << " | "
+        os << "| thesis (Fig. 4.1, its own sequence: truth "
+           << fmt(value_format(e.quantities[0]), e.thesis_truth) << ") | "
+           << fmt(value_format(e.quantities[0]), e.thesis_estimate) << " | "
            << fmt("%.2f", e.thesis_error_pct) << " | |";
         for (std::size_t j = 1; j < e.quantities.size(); ++j) os << " | | |";
         os << " | | | | | |\n";
@@ -117,9 +116,12 @@ void print_rms_table(std::ostream& os, std::span<const ExperimentResult> results
             for (const MethodResult& m : r.methods) os << ' ' << fmt(f, get(m.rms)) << " |";
             os << '\n';
         };
-        row("rotation (deg)", [](const StepErrors& s) { return s.rotation_deg; }, "%.4f");
-        row("scale (%)", [](const StepErrors& s) { return s.scale_pct; }, "%.4f");
-        row("centre (px)", [](const StepErrors& s) { return s.translation_px; }, "%.3f");
+        row(
+            "rotation (deg)", [](const StepErrors& s) { return s.rotation_deg; }, "%.4f");
+        row(
+            "scale (%)", [](const StepErrors& s) { return s.scale_pct; }, "%.4f");
+        row(
+            "centre (px)", [](const StepErrors& s) { return s.translation_px; }, "%.3f");
     }
     os << '\n';
 }

@@ -201,7 +201,8 @@ ExperimentResult run_experiment(const Experiment& e, const cv::Mat& source, cons
     const double dn = n > 0 ? static_cast<double>(n) : 1.0;
     r.mean_features = features / dn;
     r.mean_pairs = pairs / dn;
-    for (std::size_t j = 0; j < nq; ++j) r.truth.push_back(totals(r.truth_curves[j], motion.leg_ends));
+    for (std::size_t j = 0; j < nq; ++j)
+        r.truth.push_back(totals(r.truth_curves[j], motion.leg_ends));
     for (std::size_t i = 0; i < kMethods; ++i) {
         MethodResult& mr = r.methods[i];
         for (std::size_t j = 0; j < nq; ++j) {

@@ -115,8 +115,8 @@ TEST(Motion, TheFastRotationLeavesTheSearchAreaWithoutPrediction) {
     for (const auto& s : hx::build_motion(kCentre, hx::fast_rotation().legs).steps) {
         my = std::max(my, max_corner_shift(s).second);
         const sw::SearchPrediction p = sw::search_prediction(s);
-        for (const sw::Point2 c : {sw::Point2{3, 3}, sw::Point2{636, 3}, sw::Point2{3, 476},
-                                   sw::Point2{636, 476}}) {
+        for (const sw::Point2 c :
+             {sw::Point2{3, 3}, sw::Point2{636, 3}, sw::Point2{3, 476}, sw::Point2{636, 476}}) {
             const helios::golden::TmOffset o = helios::golden::tm_offset(
                 {static_cast<int>(c.x), static_cast<int>(c.y)}, {p.dx, p.dy, p.a, p.b});
             const sw::Point2 q = s.apply(c);
@@ -130,9 +130,12 @@ TEST(Motion, TheFastRotationLeavesTheSearchAreaWithoutPrediction) {
 TEST(Scene, NoFrameOfAnyExperimentShowsTheSourceBorder) {
     const cv::Mat src = load_source();
     ASSERT_FALSE(src.empty());
-    std::vector<hx::Experiment> all{hx::thesis_rotation(),      hx::thesis_scale(),
-                                    hx::thesis_translation(),   hx::subpixel_translation(),
-                                    hx::fast_rotation(),        hx::zoom(),
+    std::vector<hx::Experiment> all{hx::thesis_rotation(),
+                                    hx::thesis_scale(),
+                                    hx::thesis_translation(),
+                                    hx::subpixel_translation(),
+                                    hx::fast_rotation(),
+                                    hx::zoom(),
                                     hx::wander()};
     for (const std::string& p : hx::extra_photographs())
         for (hx::Experiment& e : hx::photo_experiments(p)) all.push_back(std::move(e));
@@ -142,7 +145,8 @@ TEST(Scene, NoFrameOfAnyExperimentShowsTheSourceBorder) {
         const hx::Scene scene(img, {e.frame_width, e.frame_height}, e.view_scale);
         sw::Similarity c;
         std::size_t k = 0;
-        for (const auto& s : hx::build_motion(scene.frame_centre(), e.legs, e.ramp_fraction).steps) {
+        for (const auto& s :
+             hx::build_motion(scene.frame_centre(), e.legs, e.ramp_fraction).steps) {
             c = s.compose(c);
             ++k;
             ASSERT_TRUE(scene.covers(c)) << e.name << " frame " << k;
@@ -357,7 +361,7 @@ TEST(ShortExperiment, FastRotation) {
 
 TEST(ShortExperiment, Zoom) {
     const hx::ExperimentResult r = run_short(hx::zoom(true));
-    EXPECT_LT(err(r, hx::Method::kDefault), 0.043);  // measured 0.034 %
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.043);                          // measured 0.034 %
     EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));  // LK 0.169 %
     expect_step_errors_like_lk(r);
 }

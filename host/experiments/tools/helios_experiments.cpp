@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
         return only == "all" || only == group || only == one;
     };
     std::vector<Experiment> exps;
-    if (want("thesis", "rotation")) exps.push_back(shortened ? short_rotation() : thesis_rotation());
+    if (want("thesis", "rotation"))
+        exps.push_back(shortened ? short_rotation() : thesis_rotation());
     if (want("thesis", "scale")) exps.push_back(shortened ? short_scale() : thesis_scale());
     if (want("thesis", "translation"))
         exps.push_back(shortened ? short_translation() : thesis_translation());
@@ -72,8 +73,8 @@ int main(int argc, char** argv) {
     std::map<std::string, cv::Mat> images;
     std::vector<ExperimentResult> results;
     for (const Experiment& e : exps) {
-        const std::string path = e.source.find('/') == std::string::npos ? data + "/" + e.source
-                                                                          : e.source;
+        const std::string path =
+            e.source.find('/') == std::string::npos ? data + "/" + e.source : e.source;
         cv::Mat& src = images[path];
         if (src.empty()) src = cv::imread(path, cv::IMREAD_GRAYSCALE);
         if (src.empty()) {

@@ -13,7 +13,8 @@ namespace {
 
 int round_clamped(double v, int lo, int hi) {
     if (!std::isfinite(v)) return 0;
-    return static_cast<int>(std::clamp(std::round(v), static_cast<double>(lo), static_cast<double>(hi)));
+    return static_cast<int>(
+        std::clamp(std::round(v), static_cast<double>(lo), static_cast<double>(hi)));
 }
 
 }  // namespace

@@ -75,8 +75,8 @@ TEST(GradientRefine, RecoversSubpixelShiftsWithoutLocking) {
 // A turn and zoom of the window are undone by the warp: the same precision at 5 degrees and 4 %.
 TEST(GradientRefine, WarpedWindows) {
     const int w = 96, h = 96;
-    const sw::Similarity s = sw::Similarity::about({48, 48}, 5.0 * std::numbers::pi / 180.0, 1.04,
-                                                   0.37, -0.61);
+    const sw::Similarity s =
+        sw::Similarity::about({48, 48}, 5.0 * std::numbers::pi / 180.0, 1.04, 0.37, -0.61);
     const std::vector<uint8_t> a = render(w, h, {}), b = render(w, h, s);
     const sw::ImagePair im{{a, w, h}, {b, w, h}};
     for (int y = 30; y <= 66; y += 12)
@@ -160,8 +160,8 @@ TEST(DefaultChain, EdgeMinimaAreLeftOutAndInliersRefined) {
 // (the golden model's tm_offset, docs/tm.md section 1), to within the rounding of the offsets.
 TEST(SearchPrediction, GoldenOffsetsFollowThePredictedMotion) {
     EXPECT_EQ(sw::search_prediction({}), sw::SearchPrediction{});
-    const sw::Similarity s = sw::Similarity::about({319.5, 239.5}, 4.0 * std::numbers::pi / 180.0,
-                                                   1.015, 3.2, -1.7);
+    const sw::Similarity s =
+        sw::Similarity::about({319.5, 239.5}, 4.0 * std::numbers::pi / 180.0, 1.015, 3.2, -1.7);
     const sw::SearchPrediction p = sw::search_prediction(s);
     const helios::golden::TmConfig cfg{p.dx, p.dy, p.a, p.b};
     for (int y = 0; y < 480; y += 40)

@@ -102,8 +102,8 @@ SearchPrediction Firmware::predicted_search(const FrameRecord& rec) const {
         const auto& d = rec.track.target.dots;
         if (d[0].valid && d[1].valid) {
             const auto ahead = [](const DotEstimate& e) {
-                return pair_from_points(e.position, {e.position.x + e.velocity.x,
-                                                     e.position.y + e.velocity.y});
+                return pair_from_points(e.position,
+                                        {e.position.x + e.velocity.x, e.position.y + e.velocity.y});
             };
             if (const auto s = similarity_from_two_pairs(ahead(d[0]), ahead(d[1]), 2.0))
                 return search_prediction(*s);

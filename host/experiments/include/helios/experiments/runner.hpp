@@ -75,7 +75,7 @@ struct MethodResult {
 
 struct ExperimentResult {
     Experiment experiment;
-    std::size_t frames = 0;  // frame pairs
+    std::size_t frames = 0;                         // frame pairs
     std::vector<std::vector<double>> truth_curves;  // per quantity
     std::vector<Totals> truth;                      // per quantity
     std::array<MethodResult, kMethods> methods;

@@ -34,7 +34,7 @@ struct FirmwareConfig {
     Settings settings;
     Mode start_mode = Mode::kHover;
     ModeSwitching switching;
-    RansacConfig ransac;                 // sw/estimation defaults
+    RansacConfig ransac;  // sw/estimation defaults
     // Place every feature's search area where the last estimate predicts it (docs/estimation.md
     // 2.5): hover mode from the last frame pair's step, target mode from the Kalman filters'
     // dots. When on, it sets the template matcher's offset and prediction registers and
@@ -73,7 +73,7 @@ private:
     uint64_t frame_ = 0;
     Mode mode_;
     HoverEstimator hover_;
-    Similarity hold_origin_;  // cumulative pose (frame 0 -> frame) where hover was entered
+    Similarity hold_origin_;        // cumulative pose (frame 0 -> frame) where hover was entered
     SearchPrediction next_search_;  // the matcher's prediction registers for the next frame
     std::optional<std::vector<formats::Feature>> prev_list_;  // priority queue: frame k-1's list
     TargetTracker target_;
