@@ -135,6 +135,29 @@ TEST_P(TmStall, FullSizeHarrisRtlBitExact) {
     EXPECT_EQ(bench.dut().done_pairs_o, g.back().pairs.size());
 }
 
+// Each image matched into the next under `cfg` (features on every border band and in a
+// cluster), every word checked against the golden model; the number of pairs, 0 on a failure.
+template <typename Bench>
+size_t run_image_chain(Bench& bench, const std::vector<cv::Mat>& img, const TmConfig& cfg,
+                       uint64_t seed) {
+    bench.set_search(cfg);
+    std::vector<TmFrame> g;
+    for (size_t k = 0; k + 1 < img.size(); ++k) {
+        const std::vector<TmFeature> f = border_and_cluster(img[k].size(), seed + k, 40);
+        g.push_back(tm_match(img[k], img[k + 1], f, cfg));
+        bench.push_features(f);
+    }
+    for (const auto& m : img) bench.push_image(m);
+    for (const auto& f : g) bench.expect(f);
+    if (!bench.run(20'000'000)) {
+        ADD_FAILURE() << "hang: " << bench.summary();
+        return 0;
+    }
+    HELIOS_EXPECT_BENCH(bench);
+    expect_clean(bench);
+    return total_pairs(g);
+}
+
 // Small images (smaller than the search area, odd widths, a size change inside a pair),
 // synthetic feature lists on every border and in dense clusters, and search offsets.
 TEST_P(TmStall, SmallImagesSyntheticBitExact) {
@@ -156,20 +179,7 @@ TEST_P(TmStall, SmallImagesSyntheticBitExact) {
         cv::Mat(20, 40, CV_8UC1, cv::Scalar(90)),
     };
     const TmConfig cfg{-5, 3};
-    bench.set_offsets(cfg.search_dx, cfg.search_dy);
-    std::vector<TmFrame> g;
-    for (size_t k = 0; k + 1 < img.size(); ++k) {
-        const std::vector<TmFeature> f = border_and_cluster(img[k].size(), seed + k, 40);
-        g.push_back(tm_match(img[k], img[k + 1], f, cfg));
-        bench.push_features(f);
-    }
-    for (const auto& m : img) bench.push_image(m);
-    for (const auto& f : g) bench.expect(f);
-
-    ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_BENCH(bench);
-    expect_clean(bench);
-    EXPECT_GT(total_pairs(g), 150u);
+    EXPECT_GT(run_image_chain(bench, img, cfg, seed), 150u);
 }
 
 // The per-feature search prediction (tm_predict, docs/tm.md section 1) for a motion made with
@@ -221,19 +231,7 @@ TEST_P(TmStall, PredictedSearchBitExact) {
         const std::vector<cv::Mat> img = {fruits, moved(fruits, -5.0, 0.97, 2, -1),
                                           moved(fruits, 3.0, 1.04, -4, 3)};
         const TmConfig cfg{-5, 4, 3000, -4500};
-        bench.set_search(cfg);
-        std::vector<TmFrame> g;
-        for (size_t k = 0; k + 1 < img.size(); ++k) {
-            const std::vector<TmFeature> f = border_and_cluster(img[k].size(), seed + k, 40);
-            g.push_back(tm_match(img[k], img[k + 1], f, cfg));
-            bench.push_features(f);
-        }
-        for (const auto& m : img) bench.push_image(m);
-        for (const auto& f : g) bench.expect(f);
-        ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
-        HELIOS_ASSERT_BENCH(bench);
-        expect_clean(bench);
-        EXPECT_GT(total_pairs(g), 80u);
+        EXPECT_GT(run_image_chain(bench, img, cfg, seed), 80u);
     }
 }
 
