@@ -138,7 +138,8 @@ function(helios_rtl_targets)
         list(APPEND stamps "${stamp}")
 
         # Yosys synth_xilinx; a latch left after it is an LDCE/LDPE primitive, and none is
-        # allowed. The xc7 run is part of lint.
+        # allowed. The xc7 run is part of lint. The include path goes in verilog_defaults so
+        # that the modules hierarchy -libdir loads find helios_formats.vh too.
         if(synth)
             set(ydirs "")
             set(incs "")

@@ -13,7 +13,7 @@ module camera_interp #(
   input  wire                ce_i,          // pipeline advance
 
   input  wire                in_valid_i,
-  input  wire [9*DATA_W-1:0] in_window_i,   // camera_window's layout, centre (1, 1)
+  input  wire [9*DATA_W-1:0] in_window_i,   // window3x3's layout, centre (1, 1)
   input  wire                in_col_red_i,  // the centre is in a column with red
   input  wire                in_row_red_i,  // the centre is in a row with red
   input  wire [TAG_W-1:0]    in_tag_i,

@@ -95,6 +95,8 @@ module helios_top #(
   wire [10:0]         pq_min_dist;
   wire [10:0]         search_dx;
   wire [9:0]          search_dy;
+  wire [15:0]         pred_a;
+  wire [15:0]         pred_b;
   wire [COLORS-1:0]   box_en;
   wire [8*COLORS-1:0] h_lo, h_hi, s_lo, s_hi, v_lo, v_hi;
   wire [3:0]          err_clear;
@@ -116,7 +118,7 @@ module helios_top #(
   wire        cnt_frame;
   wire [18:0] cnt_features;
   wire [18:0] cnt_tm_dropped;
-  wire [15:0] tm_overflow;
+  wire [23:0] tm_overflow;
   wire        cnt_streak;
   wire [23:0] streak_dropped;
   wire        cnt_list_lost;
@@ -171,6 +173,8 @@ module helios_top #(
     .pq_min_dist_o     (pq_min_dist),
     .search_dx_o       (search_dx),
     .search_dy_o       (search_dy),
+    .pred_a_o          (pred_a),
+    .pred_b_o          (pred_b),
     .box_en_o          (box_en),
     .h_lo_o            (h_lo),
     .h_hi_o            (h_hi),
@@ -378,7 +382,7 @@ module helios_top #(
   // Harris (no strength stream: nothing in the system reads it).
   wire [31:0] feat_data;
   wire        feat_valid, feat_ready, feat_last, feat_user;
-  wire [3:0]  harris_frame_err;
+  wire [FRAME_ERR_W-1:0] harris_frame_err;
 
   harris_core #(
     .WIDTH      (MAX_W),
@@ -410,7 +414,7 @@ module helios_top #(
     .frame_err_o           (harris_frame_err)
   );
 
-  assign err_harris = {1'b0, harris_frame_err};
+  assign err_harris = harris_frame_err;
 
   // The feature word's end-of-frame marker: the count for software and the counters.
   wire feat_hs     = feat_valid && feat_ready;
@@ -522,14 +526,16 @@ module helios_top #(
   wire        aux_wr_valid, aux_wr_ready;
   wire [19:0] aux_wr_addr;
   wire [31:0] aux_wr_data;
-  wire [3:0]  tm_err;
+  wire [FRAME_ERR_W-1:0] tm_frame_err;
+  wire                   tm_marker_lost;
 
   tm_core #(
     .P             (P),
     .SRAM_LAT      (SRAM_LAT),
     .FEAT_FIFO_LOG2(FEAT_FIFO_LOG2),
     .MAX_W         (MAX_W),
-    .MAX_H         (MAX_H)
+    .MAX_H         (MAX_H),
+    .RING_LOG2     (SRAM_RING_SLOTS_LOG2)
   ) u_tm (
     .clk               (clk),
     .rst               (core_rst),
@@ -561,15 +567,18 @@ module helios_top #(
     .height_i          (height),
     .search_dx_i       (search_dx),
     .search_dy_i       (search_dy),
+    .pred_a_i          (pred_a),
+    .pred_b_i          (pred_b),
     .err_clear_i       (err_clear[REG_ERR_CLEAR_TM_LSB]),
     .done_o            (),
     .done_pairs_o      (),
     .overflow_o        (),
     .overflow_count_o  (tm_overflow),
-    .err_o             (tm_err)
+    .frame_err_o       (tm_frame_err),
+    .marker_lost_o     (tm_marker_lost)
   );
 
-  assign err_tm = {tm_err[3], 2'b00, tm_err[2:0]};
+  assign err_tm = {tm_marker_lost, tm_frame_err};
 
   wire pairs_done;
 
@@ -693,7 +702,7 @@ module helios_top #(
 
   wire [31:0] st_data;
   wire        st_valid, st_ready, st_last, st_user;
-  wire [3:0]  streak_frame_err;
+  wire [FRAME_ERR_W-1:0] streak_frame_err;
 
   color_path #(
     .COLORS(COLORS),
@@ -723,11 +732,11 @@ module helios_top #(
     .height_i     (height),
     .err_clear_i  (err_clear[REG_ERR_CLEAR_STREAK_LSB]),
     .frame_err_o  (streak_frame_err),
-    .overflow_o   (),
-    .dropped_o    (streak_dropped)
+    .overflow_o      (),
+    .overflow_count_o(streak_dropped)
   );
 
-  assign err_streak = {1'b0, streak_frame_err};
+  assign err_streak = streak_frame_err;
   wire unused_streak_user = st_user;  // frames are delimited by the end words
 
   // Records into STREAK_DATA; each frame end, with the number of that frame's records waiting

@@ -2,6 +2,7 @@
 // tm_core RTL against the golden model: every beat of every pair, known motion, Harris-RTL and
 // synthetic features, all stall modes, cycle counts.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <random>
@@ -18,6 +19,8 @@
 #include "Vtm_core_p2.h"
 #include "Vtm_core_p8.h"
 #include "harris_bench.hpp"
+#include "helios/formats/framing.hpp"
+#include "helios/formats/harris.hpp"
 #include "helios/golden/tm.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/test_images.hpp"
@@ -31,13 +34,11 @@ using helios::golden::TmFeature;
 using helios::golden::TmFrame;
 using helios::tb::Beat;
 using helios::tb::FeatureRelease;
-using helios::tb::make_stall;
-using helios::tb::seed_from_env;
 using helios::tb::StallConfig;
-using helios::tb::StallMode;
 using helios::tb::TmBench;
 
 using helios::tb::images::noise;
+namespace fr = helios::formats::framing;
 cv::Mat load(const std::string& name) {
     return helios::tb::images::load_vector(name);
 }
@@ -65,9 +66,10 @@ std::vector<Beat> harris_rtl_features(const cv::Mat& img, uint16_t threshold) {
 std::vector<TmFeature> positions(const std::vector<Beat>& beats) {
     std::vector<TmFeature> f;
     for (const Beat& b : beats)
-        if (!b.last)
-            f.push_back(
-                {static_cast<int>((b.data >> 9) & 0x3FF), static_cast<int>(b.data & 0x1FF)});
+        if (!b.last) {
+            const helios::formats::Feature w = helios::formats::harris::unpack(b.data);
+            f.push_back({static_cast<int>(w.x), static_cast<int>(w.y)});
+        }
     return f;
 }
 
@@ -101,18 +103,17 @@ void expect_clean(TmBench<Model>& bench) {
     EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
     EXPECT_TRUE(bench.pair_monitor().ok()) << bench.pair_monitor().error();
     EXPECT_EQ(bench.dut().overflow_o, 0);
-    EXPECT_EQ(bench.dut().err_o, 0);
+    EXPECT_EQ(bench.dut().frame_err_o, 0);
+    EXPECT_EQ(bench.dut().marker_lost_o, 0);
 }
 
-class TmStall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(TmStall);
 
 // 640x480 photographs with known motion (translation, rotation, scale), features from the
 // Harris RTL, default build (P = 4, SRAM latency 3).
 TEST_P(TmStall, FullSizeHarrisRtlBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(100 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    TmBench<Vtm_core> bench(make_stall(mode, seed), seed, 3);
+    const uint64_t seed = this->seed(100);
+    TmBench<Vtm_core> bench(stall(seed), seed, 3);
 
     const cv::Mat a = load("aero1_640x480.png");
     const cv::Mat b = moved(a, 1.5, 1.0, 4, -3);
@@ -128,19 +129,40 @@ TEST_P(TmStall, FullSizeHarrisRtlBitExact) {
     for (const auto& f : g) bench.expect(f);
 
     ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     expect_clean(bench);
     EXPECT_GT(total_pairs(g), 300u);
     EXPECT_EQ(bench.dut().done_pairs_o, g.back().pairs.size());
 }
 
+// Each image matched into the next under `cfg` (features on every border band and in a
+// cluster), every word checked against the golden model; the number of pairs, 0 on a failure.
+template <typename Bench>
+size_t run_image_chain(Bench& bench, const std::vector<cv::Mat>& img, const TmConfig& cfg,
+                       uint64_t seed) {
+    bench.set_search(cfg);
+    std::vector<TmFrame> g;
+    for (size_t k = 0; k + 1 < img.size(); ++k) {
+        const std::vector<TmFeature> f = border_and_cluster(img[k].size(), seed + k, 40);
+        g.push_back(tm_match(img[k], img[k + 1], f, cfg));
+        bench.push_features(f);
+    }
+    for (const auto& m : img) bench.push_image(m);
+    for (const auto& f : g) bench.expect(f);
+    if (!bench.run(20'000'000)) {
+        ADD_FAILURE() << "hang: " << bench.summary();
+        return 0;
+    }
+    HELIOS_EXPECT_BENCH(bench);
+    expect_clean(bench);
+    return total_pairs(g);
+}
+
 // Small images (smaller than the search area, odd widths, a size change inside a pair),
 // synthetic feature lists on every border and in dense clusters, and search offsets.
 TEST_P(TmStall, SmallImagesSyntheticBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(200 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    TmBench<Vtm_core> bench(make_stall(mode, seed), seed, 3);
+    const uint64_t seed = this->seed(200);
+    TmBench<Vtm_core> bench(stall(seed), seed, 3);
 
     const cv::Mat crop = load("aero1_crop_61x23.png");
     const cv::Mat fruits = load("fruits_160x120.png");
@@ -157,34 +179,69 @@ TEST_P(TmStall, SmallImagesSyntheticBitExact) {
         cv::Mat(20, 40, CV_8UC1, cv::Scalar(90)),
     };
     const TmConfig cfg{-5, 3};
-    bench.set_offsets(cfg.search_dx, cfg.search_dy);
-    std::vector<TmFrame> g;
-    for (size_t k = 0; k + 1 < img.size(); ++k) {
-        const std::vector<TmFeature> f = border_and_cluster(img[k].size(), seed + k, 40);
-        g.push_back(tm_match(img[k], img[k + 1], f, cfg));
-        bench.push_features(f);
-    }
-    for (const auto& m : img) bench.push_image(m);
-    for (const auto& f : g) bench.expect(f);
-
-    ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
-    expect_clean(bench);
-    EXPECT_GT(total_pairs(g), 150u);
+    EXPECT_GT(run_image_chain(bench, img, cfg, seed), 150u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, TmStall, ::testing::ValuesIn(helios::tb::all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
+// The per-feature search prediction (tm_predict, docs/tm.md section 1) for a motion made with
+// moved(): the similarity's linear part minus the identity in Q0.16, its translation rounded.
+TmConfig prediction_of(const cv::Mat& m, double angle, double scale, double dx, double dy) {
+    const cv::Mat t =
+        cv::getRotationMatrix2D(cv::Point2f(m.cols / 2.0f, m.rows / 2.0f), angle, scale);
+    // [alpha beta; -beta alpha]: a = alpha - 1, b = -beta in [a -b; b a].
+    const double alpha = t.at<double>(0, 0), beta = t.at<double>(0, 1);
+    return {static_cast<int>(std::lround(t.at<double>(0, 2) + dx)),
+            static_cast<int>(std::lround(t.at<double>(1, 2) + dy)),
+            static_cast<int>(std::lround((alpha - 1.0) * 65536.0)),
+            static_cast<int>(std::lround(-beta * 65536.0))};
+}
+
+// A 4-degree turn of the full frame moves its corners 22 px vertically, past the search area at
+// offset 0; with the turn as the per-feature prediction every feature is searched about its
+// new place. Then small images under a prediction that moves the areas by up to 11 px across
+// one image, the global offsets pulling the other way.
+TEST_P(TmStall, PredictedSearchBitExact) {
+    const uint64_t seed = this->seed(250);
+    {
+        TmBench<Vtm_core> bench(stall(seed), seed, 3);
+        const cv::Mat a = load("aero1_640x480.png");
+        const cv::Mat b = moved(a, 4.0, 1.01, 3, -2);
+        const TmConfig cfg = prediction_of(a, 4.0, 1.01, 3, -2);
+        bench.set_search(cfg);
+        const std::vector<Beat> fa = harris_rtl_features(a, 4);
+        const TmFrame g = tm_match(a, b, positions(fa), cfg);
+        // Without the prediction the corners' minima are elsewhere: the test would notice a
+        // core that ignores pred_a_i / pred_b_i.
+        const TmFrame flat = tm_match(a, b, positions(fa), {cfg.search_dx, cfg.search_dy});
+        std::size_t differ = 0;
+        for (std::size_t k = 0; k < std::min(g.pairs.size(), flat.pairs.size()); ++k)
+            differ += !(g.pairs[k] == flat.pairs[k]);
+        EXPECT_GT(differ, 100u);
+        bench.push_image(a);
+        bench.push_image(b);
+        bench.push_features(fa);
+        bench.expect(g);
+        ASSERT_TRUE(bench.run(20'000'000)) << "hang: " << bench.summary();
+        HELIOS_ASSERT_BENCH(bench);
+        expect_clean(bench);
+        EXPECT_GT(g.pairs.size(), 250u);
+    }
+    {
+        TmBench<Vtm_core> bench(stall(seed + 1), seed + 1, 3);
+        const cv::Mat fruits = load("fruits_160x120.png");
+        const std::vector<cv::Mat> img = {fruits, moved(fruits, -5.0, 0.97, 2, -1),
+                                          moved(fruits, 3.0, 1.04, -4, 3)};
+        const TmConfig cfg{-5, 4, 3000, -4500};
+        EXPECT_GT(run_image_chain(bench, img, cfg, seed), 80u);
+    }
+}
 
 // The small build: one PE, SRAM latency 1, a 16-entry feature FIFO (so at most one frame's
 // 15 features in flight), at 640x480 and small sizes.
-class TmP1Stall : public ::testing::TestWithParam<StallMode> {};
+HELIOS_STALL_SWEEP(TmP1Stall);
 
 TEST_P(TmP1Stall, OnePeLatencyOneBitExact) {
-    const StallMode mode = GetParam();
-    const uint64_t seed = seed_from_env(300 + static_cast<uint64_t>(mode));
-    HELIOS_SCOPED_SEED(seed, mode);
-    TmBench<Vtm_core_p1> bench(make_stall(mode, seed), seed, 1, FeatureRelease::OneFrameAtATime);
+    const uint64_t seed = this->seed(300);
+    TmBench<Vtm_core_p1> bench(stall(seed), seed, 1, FeatureRelease::OneFrameAtATime);
 
     const cv::Mat a = load("aero1_640x480.png");
     const cv::Mat b = moved(a, 0.5, 1.01, -9, 4);
@@ -208,13 +265,10 @@ TEST_P(TmP1Stall, OnePeLatencyOneBitExact) {
     for (const auto& fr : g) bench.expect(fr);
 
     ASSERT_TRUE(bench.run(10'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     expect_clean(bench);
     EXPECT_GT(total_pairs(g), 25u);
 }
-
-INSTANTIATE_TEST_SUITE_P(Modes, TmP1Stall, ::testing::ValuesIn(helios::tb::all_stall_modes()),
-                         helios::tb::gtest::StallModeName{});
 
 // More features than the FIFO holds: 15 of 40 get in (one entry is kept for the marker), the
 // other 25 are counted, the frame still ends, and the next frame is matched normally.
@@ -237,35 +291,42 @@ TEST(TmRobust, FifoOverflowCountedFrameSurvives) {
     EXPECT_EQ(bench.dut().overflow_count_o, 25);
     bench.push_image(b);
     ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
     EXPECT_EQ(bench.dut().overflow_count_o, 25);
-    EXPECT_EQ(bench.dut().err_o, 0);
+    EXPECT_EQ(bench.dut().frame_err_o, 0);
+    EXPECT_EQ(bench.dut().marker_lost_o, 0);
 }
 
-// A garbled pixel stream (pixels before any tuser, a tuser inside a frame) sets sticky error
-// bits but neither hangs the core nor shifts the images; err_clear_i clears them.
+// A garbled pixel stream (pixels before any tuser, a frame cut short by the next tuser) sets
+// sticky error bits but neither hangs the core nor shifts the images: the cut frame counts as
+// complete, so its feature frame is dispatched (its one feature, whose template leaves the
+// image, is dropped) instead of waiting for rows that never come; err_clear_i clears the bits.
 TEST(TmRobust, BadPixelStreamFlaggedNoHang) {
     TmBench<Vtm_core_p1> bench(StallConfig{}, 6, 1);
     const cv::Mat a = load("aero1_crop_61x23.png");
     const cv::Mat b = moved(a, 0, 1, -2, 1);
     for (int i = 0; i < 50; ++i) bench.push_beat({static_cast<uint64_t>(i), false, false});
-    std::vector<uint64_t> px(a.begin<uint8_t>(), a.end<uint8_t>());
-    for (size_t i = 0; i < px.size(); ++i) bench.push_beat({px[i], false, i == 0 || i == 7});
+    // Image 0: seven pixels, then image 1's tuser cuts it.
+    for (int i = 0; i < 7; ++i) bench.push_beat({static_cast<uint64_t>(i), false, i == 0});
     bench.add_image_size(a.size());
+    bench.push_image(a);
     bench.push_image(b);
+    bench.push_features(std::vector<TmFeature>{{1, 1}});
+    bench.expect(helios::golden::TmFrame{{}, 1});
     const std::vector<TmFeature> f = {{10, 10}, {30, 12}, {50, 15}};
     bench.push_features(f);
     bench.expect(tm_match(a, b, f));
     ASSERT_TRUE(bench.run(1'000'000)) << "hang: " << bench.summary();
-    HELIOS_ASSERT_SCOREBOARD(bench.scoreboard());
+    HELIOS_ASSERT_BENCH(bench);
     EXPECT_TRUE(bench.sram().ok()) << bench.sram().error();
-    EXPECT_EQ(bench.dut().err_o, 0b0110);
+    EXPECT_EQ(bench.dut().frame_err_o, fr::kErrSofLate | fr::kErrSofEarly);
+    EXPECT_EQ(bench.dut().marker_lost_o, 0);
     bench.dut().err_clear_i = 1;
     bench.sim().tick();
     bench.dut().err_clear_i = 0;
     bench.sim().tick();
-    EXPECT_EQ(bench.dut().err_o, 0);
+    EXPECT_EQ(bench.dut().frame_err_o, 0);
 }
 
 // ---- Cycle counts (no stalls, both images already in SRAM, so the figures are the

@@ -71,7 +71,10 @@ struct RtlDevice::Impl {
     AxilMaster bus;
     UartMonitor uart;
     std::optional<Settings> written;  // what the registers hold
-    uint64_t frames = 0;
+    uint64_t frames = 0;              // process() calls
+    uint64_t hw_frames = 0;           // frames since the hardware's last (soft) reset
+    // The sizes of the hardware's last two frames, older first (the matcher's image pair).
+    std::array<std::pair<int, int>, 2> sizes{};
     uint64_t reads = 0;
 };
 
@@ -93,6 +96,7 @@ void RtlDevice::write_reg(uint32_t addr, uint32_t value) {
 }
 
 void RtlDevice::configure(const Settings& s) {
+    sw::system::validate(s);
     Impl& d = *impl_;
     const auto put = [&](uint32_t addr, uint32_t value, auto member) {
         if (!d.written || (*d.written).*member != s.*member) d.write(addr, value);
@@ -108,6 +112,10 @@ void RtlDevice::configure(const Settings& s) {
     put(hr::kTmSearchDy,
         static_cast<uint32_t>(hr::TmSearchDy::put(static_cast<uint32_t>(s.search_dy))),
         &Settings::search_dy);
+    put(hr::kTmPredA, static_cast<uint32_t>(hr::TmPred::put(static_cast<uint32_t>(s.pred_a))),
+        &Settings::pred_a);
+    put(hr::kTmPredB, static_cast<uint32_t>(hr::TmPred::put(static_cast<uint32_t>(s.pred_b))),
+        &Settings::pred_b);
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
     const uint32_t control = static_cast<uint32_t>(
         hr::ControlHarrisEn::put(1) | hr::ControlTmEn::put(tm ? 1 : 0) |
@@ -139,12 +147,14 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
                                     " pixels for a " + std::to_string(s.width) + "x" +
                                     std::to_string(s.height) + " setting");
     const uint64_t k = d.frames++;
+    const uint64_t hk = d.hw_frames++;
+    d.sizes = {d.sizes[1], {s.width, s.height}};
     if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
 
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
     // The matcher sees every frame (docs/system.md): list n matches frame n-1 into frame n.
-    bool want_pairs = tm && k > 0;
+    bool want_pairs = tm && hk > 0;
     bool want_list = !tm;
     bool want_streaks = s.color_enable;
     bool want_features = true;
@@ -153,6 +163,7 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     HardwareFrame out;
     out.index = k;
     d.reads = 0;
+    std::vector<RtlEvent> events;
     const size_t starts_before = d.camera.user_cycles().size();
     d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
     const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
@@ -164,15 +175,23 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
             throw std::runtime_error("rtl device: frame " + std::to_string(k) +
                                      " not finished within " + std::to_string(d.opt.watchdog) +
                                      " cycles");
+        const uint64_t irq_cycle = d.sim.cycle();
         const uint32_t cause = d.read(hr::kIrqStatus);
         d.write(hr::kIrqStatus, cause);
+        for (const auto& [bit, name] : {std::pair{hr::IrqFrameDone::lsb, "FRAME_DONE"},
+                                        std::pair{hr::IrqFeaturesDone::lsb, "FEATURES_DONE"},
+                                        std::pair{hr::IrqPairsDone::lsb, "PAIRS_DONE"},
+                                        std::pair{hr::IrqListReady::lsb, "LIST_READY"},
+                                        std::pair{hr::IrqStreaksReady::lsb, "STREAKS_READY"},
+                                        std::pair{hr::IrqError::lsb, "ERROR"}})
+            if ((cause >> bit) & 1u) events.push_back({irq_cycle, std::string("irq ") + name});
         if (hr::IrqFrameDone::get(cause)) want_frame = false;
         if (hr::IrqFeaturesDone::get(cause)) {
             out.features = d.read(hr::kHarrisFeatures);
             want_features = false;
         }
         // A list of an earlier frame (one the priority queue served) is not this frame's.
-        if (hr::IrqPairsDone::get(cause) && want_pairs && d.read(hr::kPairsFrame) == k) {
+        if (hr::IrqPairsDone::get(cause) && want_pairs && d.read(hr::kPairsFrame) == hk) {
             sw::system::PairList list;
             const uint32_t count = d.read(hr::kPairsCount);
             list.dropped = d.read(hr::kPairsDropped);
@@ -223,29 +242,80 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     stats_.cycles = d.sim.cycle() - start;
     stats_.camera_cycles = d.camera.last_cycle() - start + 1;
     stats_.register_reads = d.reads;
+    events.push_back({d.camera.last_cycle(), "last pixel"});
+    for (RtlEvent& e : events) e.cycle -= start;
+    std::sort(events.begin(), events.end(),
+              [](const RtlEvent& a, const RtlEvent& b) { return a.cycle < b.cycle; });
+    stats_.events = std::move(events);
     out.cycles = stats_.cycles;
     if (!d.opt.trace_path.empty() && k == d.opt.trace_last) d.sim.close_trace();
     if (!d.sram.ok()) throw std::runtime_error("rtl device: " + d.sram.error());
     return out;
 }
 
+std::array<sw::system::GrayImage, 2> RtlDevice::matcher_images() {
+    Impl& d = *impl_;
+    std::array<sw::system::GrayImage, 2> out;
+    if (d.hw_frames < 2) return out;
+    namespace fs = formats::sram;
+    for (std::size_t i = 0; i < 2; ++i) {
+        // Image n of the hardware is in slot n mod 2^kRingSlotsLog2, word {slot, y, x / 4},
+        // pixel x in byte x mod 4 (docs/tm.md section 4).
+        const uint64_t n = d.hw_frames - 2 + i;
+        const uint32_t base =
+            static_cast<uint32_t>(n % (uint64_t{1} << fs::kRingSlotsLog2)) * fs::kSlotWords;
+        const auto [w, h] = d.sizes[i];
+        out[i].width = w;
+        out[i].height = h;
+        out[i].pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const uint32_t word = d.sram.word(base + static_cast<uint32_t>(y) * fs::kRowWords +
+                                                  static_cast<uint32_t>(x) / 4u);
+                out[i].pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                              static_cast<std::size_t>(x)] =
+                    static_cast<uint8_t>(word >> (8 * (x % 4)));
+            }
+    }
+    return out;
+}
+
+void RtlDevice::abort_frame(std::span<const uint16_t> rgb565, size_t pixels) {
+    Impl& d = *impl_;
+    if (!d.written) configure(Settings{});
+    const Settings& s = *d.written;
+    if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height) ||
+        pixels == 0 || pixels >= rgb565.size())
+        throw std::invalid_argument("rtl device: abort_frame needs a part of a whole frame");
+    for (size_t i = 0; i < pixels; ++i)
+        d.camera.push(Beat{rgb565[i], (i + 1) % static_cast<size_t>(s.width) == 0, i == 0});
+    if (!d.sim.run_until([&] { return d.camera.idle(); }, d.opt.watchdog))
+        throw std::runtime_error("rtl device: the cut frame's pixels were not taken");
+    d.write(hr::kControl,
+            d.read(hr::kControl) | static_cast<uint32_t>(hr::ControlSoftReset::put(1)));
+    for (int i = 0; i < 16; ++i) d.sim.tick();
+    d.write(hr::kErrClear, 0xF);
+    d.write(hr::kIrqStatus, 0x3F);
+    d.write(hr::kCntClear, 1);
+    d.hw_frames = 0;
+    ++d.frames;
+}
+
 void RtlDevice::send_link(std::span<const uint8_t> bytes) {
     Impl& d = *impl_;
     for (uint8_t b : bytes) {
-        // The queue holds 32 bytes; wait for room rather than lose a byte.
-        while (hr::UartFull::get(d.read(hr::kUartStatus)))
-            d.sim.run_until([] { return false; }, 1000);
+        // The queue holds 32 bytes; wait for room rather than lose a byte, as firmware would.
+        for (int guard = 0; hr::UartFull::get(d.read(hr::kUartStatus)); ++guard) {
+            if (guard > 10'000) throw std::runtime_error("rtl device: the UART never drained");
+            for (int i = 0; i < 1000; ++i) d.sim.tick();
+        }
         d.write(hr::kUartTx, b);
     }
 }
 
 std::vector<uint8_t> RtlDevice::received_link() {
+    // What the harness's receiver has decoded off the line so far; the rest is on its way.
     Impl& d = *impl_;
-    // Until the line is idle: every byte handed over has reached the far end.
-    for (int guard = 0; hr::UartBusy::get(d.read(hr::kUartStatus)) || d.uart.receiving(); ++guard) {
-        if (guard > 10'000) throw std::runtime_error("rtl device: the UART never went idle");
-        d.sim.run_until([] { return false; }, 1000);
-    }
     if (d.uart.framing_errors() > 0) throw std::runtime_error("rtl device: UART framing error");
     return d.uart.take();
 }

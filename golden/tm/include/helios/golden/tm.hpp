@@ -4,6 +4,9 @@
 //
 // Whole-image loops written from the specification; nothing here mirrors the RTL's SRAM
 // traffic, PEs or timing (FIFO overflow, which depends on timing, is not modelled).
+// tm_match_literal() is sections 1 and 2 word for word (one tm_ssd per window); tm_match()
+// computes the same records with every window of a search area in one vectorised pass, fast
+// enough to follow a camera (docs/performance.md); a test holds the two equal.
 #pragma once
 
 #include <array>
@@ -23,15 +26,27 @@ inline constexpr int kTmWindowsU = kTmSearchCols - kTmTemplate + 1;  // 57
 inline constexpr int kTmWindowsV = kTmSearchRows - kTmTemplate + 1;  // 25
 inline constexpr int kTmAnchor = 3;  // feature / match position inside the 8x8
 
-struct TmConfig {
-    int search_dx = 0;  // search_dx_i: moves the search centre (feature prediction)
-    int search_dy = 0;  // search_dy_i
-};
-
 struct TmFeature {
     int x;
     int y;
 };
+
+struct TmConfig {
+    int search_dx = 0;  // search_dx_i: moves the search centre (feature prediction)
+    int search_dy = 0;  // search_dy_i
+    // pred_a_i, pred_b_i (Q0.16, formats::tm::kPred*): a per-feature offset, the displacement
+    // of the feature's position under a predicted similarity (section 1).
+    int pred_a = 0;
+    int pred_b = 0;
+};
+
+// Section 1: the search-centre offset of a feature at (x, y), global plus predicted, saturated
+// to the offset registers' ranges.
+struct TmOffset {
+    int dx = 0;
+    int dy = 0;
+};
+TmOffset tm_offset(TmFeature f, const TmConfig& cfg);
 
 // One matched pair, as the core reports it (helios/formats/tm.hpp).
 using TmPair = formats::tm::Pair;
@@ -59,6 +74,11 @@ uint32_t tm_ssd(const cv::Mat& tmpl, const cv::Mat& search, TmFeature f, const T
 // feature is inside the template image.
 TmFrame tm_match(const cv::Mat& tmpl, const cv::Mat& search, const std::vector<TmFeature>& feats,
                  const TmConfig& cfg = {});
+
+// The same frame, one tm_ssd call per window: the specification's own loop, kept as the
+// reference tm_match is tested against.
+TmFrame tm_match_literal(const cv::Mat& tmpl, const cv::Mat& search,
+                         const std::vector<TmFeature>& feats, const TmConfig& cfg = {});
 
 // Section 3: the end-of-frame marker of a frame's list (formats::tm packs the pairs).
 uint64_t tm_marker(const TmFrame& f);

@@ -33,6 +33,14 @@ struct HsvBox {
 inline constexpr HsvBox kRedBox{true, 170, 10, 120, 255, 80, 255};
 inline constexpr HsvBox kCyanBox{true, 80, 100, 120, 255, 80, 255};
 
+// The largest frame the system top is built for (rtl/system's WIDTH and HEIGHT parameters) and
+// the smallest every core takes (the template matcher's 8x8 template). Every back end refuses
+// frames outside these, so that the golden models and the RTL accept the same inputs.
+inline constexpr int kMaxFrameWidth = 640;
+inline constexpr int kMaxFrameHeight = 480;
+inline constexpr int kMinFrameWidth = 8;
+inline constexpr int kMinFrameHeight = 8;
+
 // Every run-time setting of the vision hardware (docs/registers.md gives each its register).
 // The defaults reproduce the thesis.
 struct Settings {
@@ -44,16 +52,33 @@ struct Settings {
     uint32_t pq_min_dist = 12;  // priority queue: minimum Manhattan distance
     int search_dx = 0;          // template matcher: search-centre offset (feature prediction)
     int search_dy = 0;
+    // Template matcher: per-feature prediction, Q0.16 (docs/tm.md section 1; a feature at (x, y)
+    // is searched about (x, y) + (search_dx, search_dy) + [pred_a -pred_b; pred_b pred_a] (x, y)).
+    int pred_a = 0;
+    int pred_b = 0;
     bool color_enable = true;  // the colour path (HSV, thresholds, streaks)
     std::array<HsvBox, 2> colors{kRedBox, kCyanBox};
     friend bool operator==(const Settings&, const Settings&) = default;
 };
+
+// Throws std::invalid_argument (one line) for a setting the hardware cannot hold: a frame size
+// outside kMin/kMaxFrame*, a threshold, distance or offset wider than its register, a hue above
+// 179. Every back end calls it in configure(), so all refuse the same settings.
+void validate(const Settings& settings);
 
 // The template matcher's list of one frame pair.
 struct PairList {
     std::vector<formats::tm::Pair> pairs;
     uint32_t dropped = 0;  // features whose template or search area left the image
     friend bool operator==(const PairList&, const PairList&) = default;
+};
+
+// One gray image as the template matcher stored it (row-major, width x height pixels).
+struct GrayImage {
+    int width = 0;
+    int height = 0;
+    std::vector<uint8_t> pixels;
+    friend bool operator==(const GrayImage&, const GrayImage&) = default;
 };
 
 // Sticky error flags and counters as software reads them after a frame.
@@ -69,10 +94,16 @@ struct Status {
 // What the hardware delivered for camera frame `index` (0-based).
 struct HardwareFrame {
     uint64_t index = 0;
-    uint32_t features = 0;          // Harris features of this frame
-    std::optional<PairList> pairs;  // frame index-1's features matched in this frame
-    std::optional<std::vector<formats::Feature>> list;  // the priority queue's list of this frame
-    std::optional<color::StreakFrame> streaks;          // this frame's streaks
+    uint32_t features = 0;  // Harris features of this frame
+    // Frame index-1's features matched in this frame; absent on frame 0 (no earlier features)
+    // and when Settings::features selects the priority queue. The matcher sees every frame but
+    // is given the features only of frames it serves, so after a priority-queue frame the list
+    // is empty (and present).
+    std::optional<PairList> pairs;
+    // The priority queue's list of this frame; absent when the template matcher is selected.
+    std::optional<std::vector<formats::Feature>> list;
+    // This frame's streaks; absent when Settings::color_enable is false.
+    std::optional<color::StreakFrame> streaks;
     Status status;
     uint64_t cycles = 0;  // co-simulation: clock cycles the frame took (0 for a model)
 };
@@ -83,13 +114,21 @@ class Device {
 public:
     virtual ~Device() = default;
     virtual std::string name() const = 0;
-    // Takes effect from the next frame processed.
+    // Takes effect from the next frame processed. Throws std::invalid_argument (one line) for
+    // a setting the hardware cannot hold (a frame size outside kMin/kMaxFrame*, a threshold
+    // wider than its register).
     virtual void configure(const Settings& settings) = 0;
     // One camera frame (RGB565, raster order, settings.width x settings.height): the hardware
     // processes it and software collects what its interrupts announced.
     virtual HardwareFrame process(std::span<const uint16_t> rgb565) = 0;
+    // The template matcher's two images of the last frame pair, read from its SRAM ring the way
+    // software reads them through its memory port: {the previous frame (the features' image),
+    // the frame just processed (the search image)}. Both empty before the second frame. The
+    // gradient refinement of the motion estimate reads its windows from them.
+    virtual std::array<GrayImage, 2> matcher_images() = 0;
     // The autopilot's serial line: bytes handed to the transmitter, and what arrived at the
-    // other end since the last call.
+    // other end since the last call (a serial line may still be sending earlier bytes: the
+    // main loop never waits for them).
     virtual void send_link(std::span<const uint8_t> bytes) = 0;
     virtual std::vector<uint8_t> received_link() = 0;
 };

@@ -25,11 +25,18 @@ struct RtlDeviceOptions {
     uint64_t trace_last = 0;
 };
 
-// What one process() call cost, for profiling.
+// One thing that happened during a frame, at a cycle counted from the frame's first pixel.
+struct RtlEvent {
+    uint64_t cycle = 0;
+    std::string what;  // "last pixel", "irq FRAME_DONE", ...
+};
+
+// What one process() call cost, for profiling, and when each interrupt came.
 struct RtlFrameStats {
-    uint64_t cycles = 0;          // first pixel taken to the last interrupt handled
-    uint64_t camera_cycles = 0;   // first to last pixel taken
-    uint64_t register_reads = 0;  // bus reads software made for the frame
+    uint64_t cycles = 0;           // first pixel taken to the last interrupt handled
+    uint64_t camera_cycles = 0;    // first to last pixel taken
+    uint64_t register_reads = 0;   // bus reads software made for the frame
+    std::vector<RtlEvent> events;  // the interrupts software took, and the camera's last pixel
 };
 
 class RtlDevice : public sw::system::Device {
@@ -42,8 +49,18 @@ public:
     std::string name() const override { return "rtl"; }
     void configure(const sw::system::Settings& settings) override;
     sw::system::HardwareFrame process(std::span<const uint16_t> rgb565) override;
+    // Read from the SRAM model's image ring (docs/tm.md section 4), as software would through its
+    // memory port.
+    std::array<sw::system::GrayImage, 2> matcher_images() override;
     void send_link(std::span<const uint8_t> bytes) override;
     std::vector<uint8_t> received_link() override;
+
+    // A frame cut short by a soft reset: the first pixels of `rgb565` go in, CONTROL.SOFT_RESET
+    // is written while the camera is in mid-frame, the rest of the frame is dropped (the
+    // camera's next frame starts with its tuser), and the error flags, interrupts and counters
+    // the cut left are cleared. The hardware then starts afresh: the next process() is its
+    // frame 0 (no pairs), as for a golden back end built anew.
+    void abort_frame(std::span<const uint16_t> rgb565, size_t pixels);
 
     const RtlFrameStats& last_stats() const { return stats_; }
     uint64_t cycle() const;
