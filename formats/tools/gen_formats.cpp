@@ -188,6 +188,8 @@ std::string regs_vh() {
     os << "localparam integer REG_MODE_HOVER = " << hr::kModeHover << ";\n";
     os << "localparam integer REG_MODE_TARGET = " << hr::kModeTarget << ";\n";
     os << "localparam integer REG_MODE_BOTH = " << hr::kModeBoth << ";\n";
+    os << "localparam integer REG_SOURCE_RGB565 = " << hr::kSourceRgb565 << ";\n";
+    os << "localparam integer REG_SOURCE_SENSOR = " << hr::kSourceSensor << ";\n";
     for (const hr::RegDesc& r : hr::kRegisters) {
         const std::string name = r.name;
         const bool color = name.rfind("COLOR", 0) == 0;
@@ -233,6 +235,8 @@ std::string field_reset_text(const hf::regs::FieldDesc& f) {
             return "PQ_N";
         case hr::Reset::kSramLat:
             return "SRAM_LAT";
+        case hr::Reset::kCamera:
+            return "CAMERA";
     }
     return "?";
 }

@@ -4,7 +4,7 @@
 add_library(helios_golden_system STATIC src/system_device.cpp)
 target_include_directories(helios_golden_system PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(helios_golden_system PUBLIC helios_sw_system helios_golden_harris
-    helios_golden_tm helios_golden_pq helios_golden_color opencv_core)
+    helios_golden_tm helios_golden_pq helios_golden_color helios_golden_camera opencv_core)
 
 # Each result of a frame against the golden model it comes from, and the main loop on it.
 add_executable(test_golden_system tests/test_system_device.cpp)

@@ -13,7 +13,8 @@ module helios_regs #(
   parameter integer P        = 4,
   parameter integer COLORS   = 2,   // color boxes that exist (1..8); the others are unmapped
   parameter integer PQ_N     = 20,
-  parameter integer SRAM_LAT = 3
+  parameter integer SRAM_LAT = 3,
+  parameter integer CAMERA   = 1    // the camera front end is built in (BUILD.CAMERA), 0 or 1
 ) (
   input  wire                clk,
   input  wire                rst,
@@ -61,8 +62,13 @@ module helios_regs #(
   output wire [8*COLORS-1:0] s_hi_o,
   output wire [8*COLORS-1:0] v_lo_o,
   output wire [8*COLORS-1:0] v_hi_o,
-  output wire [3:0]          err_clear_o,      // pulses: {pq, streak, tm, harris}
+  output wire [4:0]          err_clear_o,      // pulses: {cam, pq, streak, tm, harris}
   output wire [15:0]         uart_div_o,
+  output wire                cam_source_o,     // CAM_CONTROL: REG_SOURCE_*
+  output wire [1:0]          cam_pattern_o,
+  output wire [11:0]         cam_gain_r_o,     // CAM_GAIN_*: U4.8
+  output wire [11:0]         cam_gain_g_o,
+  output wire [11:0]         cam_gain_b_o,
   output wire                irq_o,
 
   // Events and status.
@@ -88,6 +94,14 @@ module helios_regs #(
   input  wire [23:0]         streak_dropped_i,
   input  wire                cnt_cam_stall_i,
   input  wire                cnt_list_lost_i,
+  input  wire [4:0]          err_cam_sensor_i, // the camera front end's status, read as it is
+  input  wire                err_cam_overflow_i,
+  input  wire [4:0]          err_cam_demosaic_i,
+  input  wire [10:0]         cam_size_w_i,
+  input  wire [9:0]          cam_size_h_i,
+  input  wire [15:0]         cam_frames_i,
+  input  wire [15:0]         cam_bad_frames_i,
+  input  wire [15:0]         cam_bad_lines_i,
 
   // FIFOs read through the bus.
   input  wire [31:0]         list_data_i,
@@ -117,6 +131,9 @@ module helios_regs #(
     if (MAX_W < 8 || MAX_W > 1024 || MAX_H < 8 || MAX_H > 512) begin : gen_bad_size
       $error("helios_regs: MAX_W must be in 8..1024 and MAX_H in 8..512");
     end
+    if (CAMERA < 0 || CAMERA > 1) begin : gen_bad_camera
+      $error("helios_regs: CAMERA must be 0 or 1");
+    end
   endgenerate
 
   localparam [10:0] MAX_W_11 = MAX_W[10:0];
@@ -126,6 +143,7 @@ module helios_regs #(
   localparam [7:0]  COLORS_8 = COLORS[7:0];
   localparam [7:0]  PQ_N_8   = PQ_N[7:0];
   localparam [3:0]  LAT_4    = SRAM_LAT[3:0];
+  localparam [0:0]  CAMERA_1 = CAMERA[0:0];
 
   // ---- Bus -----------------------------------------------------------------------------------
   wire        wr;
@@ -207,6 +225,10 @@ module helios_regs #(
   reg [31:0] pa_q, pa_d;
   reg [31:0] pb_q, pb_d;
   reg [31:0] div_q, div_d;
+  reg [31:0] cam_ctl_q, cam_ctl_d;
+  reg [31:0] gain_r_q, gain_r_d;
+  reg [31:0] gain_g_q, gain_g_d;
+  reg [31:0] gain_b_q, gain_b_d;
   reg [31:0] col_h_q [0:7];
   reg [31:0] col_s_q [0:7];
   reg [31:0] col_v_q [0:7];
@@ -222,6 +244,12 @@ module helios_regs #(
                                    ({31'd0, REG_CONTROL_COLOR_EN_RST} << REG_CONTROL_COLOR_EN_LSB) |
                                    ({30'd0, REG_CONTROL_MODE_RST} << REG_CONTROL_MODE_LSB);
   localparam [31:0] IRQ_MASK     = 32'h3F;
+  localparam [31:0] CAM_CTL_MASK = (32'd1 << REG_CAM_CONTROL_SOURCE_LSB) |
+                                   (32'd3 << REG_CAM_CONTROL_PATTERN_LSB);
+  localparam [31:0] CAM_CTL_RST  = ({31'd0, REG_CAM_CONTROL_SOURCE_RST} << REG_CAM_CONTROL_SOURCE_LSB) |
+                                   ({30'd0, REG_CAM_CONTROL_PATTERN_RST} << REG_CAM_CONTROL_PATTERN_LSB);
+  localparam [31:0] GAIN_MASK    = (32'd1 << REG_CAM_GAIN_R_GAIN_W) - 32'd1;
+  localparam [31:0] GAIN_RST     = {20'd0, REG_CAM_GAIN_R_GAIN_RST};
   localparam [31:0] COL_H_MASK   = 32'h8000FFFF;
   localparam [31:0] COL_LH_MASK  = 32'h0000FFFF;
   localparam [31:0] COL_H_RST    = ({24'd0, REG_COLOR_H_H_HI_RST} << REG_COLOR_H_H_HI_LSB) |
@@ -246,6 +274,10 @@ module helios_regs #(
     pa_d      = pa_q;
     pb_d      = pb_q;
     div_d     = div_q;
+    cam_ctl_d = cam_ctl_q;
+    gain_r_d  = gain_r_q;
+    gain_g_d  = gain_g_q;
+    gain_b_d  = gain_b_q;
     if (wr) begin
       case (ext({20'd0, wr_addr}))
         REG_CONTROL:          control_d = merge(control_q, wr_data, strb_mask & CONTROL_MASK);
@@ -260,6 +292,10 @@ module helios_regs #(
         REG_TM_PRED_A:        pa_d      = merge(pa_q, wr_data, strb_mask & 32'hFFFF);
         REG_TM_PRED_B:        pb_d      = merge(pb_q, wr_data, strb_mask & 32'hFFFF);
         REG_UART_DIV:         div_d     = merge(div_q, wr_data, strb_mask & 32'hFFFF);
+        REG_CAM_CONTROL:      cam_ctl_d = merge(cam_ctl_q, wr_data, strb_mask & CAM_CTL_MASK);
+        REG_CAM_GAIN_R:       gain_r_d  = merge(gain_r_q, wr_data, strb_mask & GAIN_MASK);
+        REG_CAM_GAIN_G:       gain_g_d  = merge(gain_g_q, wr_data, strb_mask & GAIN_MASK);
+        REG_CAM_GAIN_B:       gain_b_d  = merge(gain_b_q, wr_data, strb_mask & GAIN_MASK);
         default: ;
       endcase
     end
@@ -281,6 +317,10 @@ module helios_regs #(
       pa_q      <= 32'd0;
       pb_q      <= 32'd0;
       div_q     <= {16'd0, REG_UART_DIV_DIV_RST};
+      cam_ctl_q <= CAM_CTL_RST;
+      gain_r_q  <= GAIN_RST;
+      gain_g_q  <= GAIN_RST;
+      gain_b_q  <= GAIN_RST;
       for (c = 0; c < 8; c = c + 1) begin
         col_h_q[c] <= COL_H_RST;
         col_s_q[c] <= COL_S_RST;
@@ -299,6 +339,10 @@ module helios_regs #(
       pa_q      <= pa_d;
       pb_q      <= pb_d;
       div_q     <= div_d;
+      cam_ctl_q <= cam_ctl_d;
+      gain_r_q  <= gain_r_d;
+      gain_g_q  <= gain_g_d;
+      gain_b_q  <= gain_b_d;
       if (wr && wr_is_col) begin
         case (wr_cofs[3:2])
           2'd0:    col_h_q[wr_box] <= merge(col_h_q[wr_box], wr_data, strb_mask & COL_H_MASK);
@@ -311,7 +355,7 @@ module helios_regs #(
 
   // ---- Pulses: soft reset, error clears, counter clear, UART pushes ---------------------------
   reg       soft_reset_q;
-  reg [3:0] err_clear_q;
+  reg [4:0] err_clear_q;
   reg       cnt_clear_q;
   reg       uart_push_q;
   reg [7:0] uart_data_q;
@@ -322,12 +366,12 @@ module helios_regs #(
   always @(posedge clk) begin
     if (rst) begin
       soft_reset_q <= 1'b0;
-      err_clear_q  <= 4'd0;
+      err_clear_q  <= 5'd0;
       cnt_clear_q  <= 1'b0;
       uart_push_q  <= 1'b0;
     end else begin
       soft_reset_q <= wr_control && strb3 && wr_data[REG_CONTROL_SOFT_RESET_LSB];
-      err_clear_q  <= (wr && strb0 && (wr_addr == REG_ERR_CLEAR[11:0])) ? wr_data[3:0] : 4'd0;
+      err_clear_q  <= (wr && strb0 && (wr_addr == REG_ERR_CLEAR[11:0])) ? wr_data[4:0] : 5'd0;
       cnt_clear_q  <= wr && strb0 && (wr_addr == REG_CNT_CLEAR[11:0]) &&
                       wr_data[REG_CNT_CLEAR_ALL_LSB];
       uart_push_q  <= wr && strb0 && (wr_addr == REG_UART_TX[11:0]);
@@ -341,8 +385,9 @@ module helios_regs #(
   // ---- Interrupts ---------------------------------------------------------------------------
   reg  [5:0] irq_q, irq_d;
   // An error register that goes from clear to set raises ERROR (its bits are sticky).
-  reg  [3:0] err_seen_q;
-  wire [3:0] err_now  = {|err_pq_i, |err_streak_i, |err_tm_i, |err_harris_i};
+  reg  [4:0] err_seen_q;
+  wire       err_cam  = |{err_cam_sensor_i, err_cam_overflow_i, err_cam_demosaic_i};
+  wire [4:0] err_now  = {err_cam, |err_pq_i, |err_streak_i, |err_tm_i, |err_harris_i};
   wire       err_rise = |(err_now & ~err_seen_q);
 
   always @(*) begin
@@ -355,7 +400,7 @@ module helios_regs #(
   always @(posedge clk) begin
     if (rst) begin
       irq_q      <= 6'd0;
-      err_seen_q <= 4'd0;
+      err_seen_q <= 5'd0;
     end else begin
       irq_q      <= irq_d;
       err_seen_q <= err_now;
@@ -425,7 +470,8 @@ module helios_regs #(
         REG_BUILD:            rd_data = ({28'd0, LAT_4} << REG_BUILD_SRAM_LAT_LSB) |
                                         ({24'd0, PQ_N_8} << REG_BUILD_PQ_N_LSB) |
                                         ({28'd0, COLORS_4} << REG_BUILD_COLORS_LSB) |
-                                        ({28'd0, P_4} << REG_BUILD_PES_LSB);
+                                        ({28'd0, P_4} << REG_BUILD_PES_LSB) |
+                                        ({31'd0, CAMERA_1} << REG_BUILD_CAMERA_LSB);
         REG_MAX_SIZE:         rd_data = ({22'd0, MAX_H_10} << REG_MAX_SIZE_MAX_H_LSB) |
                                         {21'd0, MAX_W_11};
         REG_CONTROL:          rd_data = control_q;
@@ -487,6 +533,17 @@ module helios_regs #(
                                         ({31'd0, uart_full_i} << REG_UART_STATUS_FULL_LSB) |
                                         {26'd0, uart_level_i};
         REG_UART_DIV:         rd_data = div_q;
+        REG_CAM_CONTROL:      rd_data = cam_ctl_q;
+        REG_CAM_GAIN_R:       rd_data = gain_r_q;
+        REG_CAM_GAIN_G:       rd_data = gain_g_q;
+        REG_CAM_GAIN_B:       rd_data = gain_b_q;
+        REG_ERR_CAM:          rd_data = ({27'd0, err_cam_demosaic_i} << REG_ERR_CAM_DEMOSAIC_LSB) |
+                                        ({31'd0, err_cam_overflow_i} << REG_ERR_CAM_OVERFLOW_LSB) |
+                                        {27'd0, err_cam_sensor_i};
+        REG_CAM_SIZE:         rd_data = ({22'd0, cam_size_h_i} << REG_CAM_SIZE_H_LSB) |
+                                        {21'd0, cam_size_w_i};
+        REG_CAM_FRAMES:       rd_data = {16'd0, cam_frames_i};
+        REG_CAM_BAD:          rd_data = {cam_bad_lines_i, cam_bad_frames_i};
         default:              rd_err  = 1'b1;
       endcase
     end
@@ -508,7 +565,8 @@ module helios_regs #(
         REG_CNT_STREAKS, REG_CNT_STREAK_DROPPED, REG_CNT_CAM_STALL, REG_CNT_CLEAR,
         REG_CNT_LIST_LOST, REG_LIST_DATA, REG_LIST_LEVEL, REG_STREAK_DATA, REG_STREAK_END,
         REG_STREAK_END_WORDS, REG_STREAK_LEVEL, REG_UART_TX, REG_UART_STATUS,
-        REG_UART_DIV: wr_err = 1'b0;
+        REG_UART_DIV, REG_CAM_CONTROL, REG_CAM_GAIN_R, REG_CAM_GAIN_G, REG_CAM_GAIN_B,
+        REG_ERR_CAM, REG_CAM_SIZE, REG_CAM_FRAMES, REG_CAM_BAD: wr_err = 1'b0;
         default:      wr_err = 1'b1;
       endcase
     end
@@ -545,6 +603,11 @@ module helios_regs #(
   assign pred_b_o           = pb_q[15:0];
   assign err_clear_o        = err_clear_q;
   assign uart_div_o         = div_q[15:0];
+  assign cam_source_o       = cam_ctl_q[REG_CAM_CONTROL_SOURCE_LSB];
+  assign cam_pattern_o      = cam_ctl_q[REG_CAM_CONTROL_PATTERN_LSB +: 2];
+  assign cam_gain_r_o       = gain_r_q[11:0];
+  assign cam_gain_g_o       = gain_g_q[11:0];
+  assign cam_gain_b_o       = gain_b_q[11:0];
   assign irq_o              = |(irq_q & irq_en_q[5:0]);
   assign list_pop_o         = list_pop;
   assign streak_pop_o       = streak_pop;
@@ -554,7 +617,8 @@ module helios_regs #(
 
   wire unused_regs = ^{control_q[31:10], control_q[7:4], width_q[31:11], height_q[31:10],
                        irq_en_q[31:6], thr_q[31:13], nms_q[31:1], dist_q[31:11], dx_q[31:11],
-                       dy_q[31:10], pa_q[31:16], pb_q[31:16], div_q[31:16], wr_cofs[1:0], rd_cofs[1:0], wr_cofs[11:7],
+                       dy_q[31:10], pa_q[31:16], pb_q[31:16], div_q[31:16], cam_ctl_q[31:10],
+                       cam_ctl_q[7:1], gain_r_q[31:12], gain_g_q[31:12], gain_b_q[31:12], wr_cofs[1:0], rd_cofs[1:0], wr_cofs[11:7],
                        rd_cofs[11:7]};
 
 endmodule

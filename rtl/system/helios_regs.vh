@@ -11,6 +11,8 @@ localparam integer REG_MAX_COLORS = 8;
 localparam integer REG_MODE_HOVER = 0;
 localparam integer REG_MODE_TARGET = 1;
 localparam integer REG_MODE_BOTH = 2;
+localparam integer REG_SOURCE_RGB565 = 0;
+localparam integer REG_SOURCE_SENSOR = 1;
 
 // ID (RO): identification
 localparam integer REG_ID = 'h0;
@@ -40,6 +42,8 @@ localparam integer REG_BUILD_PQ_N_LSB = 8;
 localparam integer REG_BUILD_PQ_N_W = 8;
 localparam integer REG_BUILD_SRAM_LAT_LSB = 16;
 localparam integer REG_BUILD_SRAM_LAT_W = 4;
+localparam integer REG_BUILD_CAMERA_LSB = 20;
+localparam integer REG_BUILD_CAMERA_W = 1;
 
 // MAX_SIZE (RO): largest frame the build takes
 localparam integer REG_MAX_SIZE = 'hc;
@@ -279,6 +283,9 @@ localparam [0:0] REG_ERR_CLEAR_STREAK_RST = 1'd0;
 localparam integer REG_ERR_CLEAR_PQ_LSB = 3;
 localparam integer REG_ERR_CLEAR_PQ_W = 1;
 localparam [0:0] REG_ERR_CLEAR_PQ_RST = 1'd0;
+localparam integer REG_ERR_CLEAR_CAM_LSB = 4;
+localparam integer REG_ERR_CLEAR_CAM_W = 1;
+localparam [0:0] REG_ERR_CLEAR_CAM_RST = 1'd0;
 
 // CNT_FRAMES (RO): camera frames taken
 localparam integer REG_CNT_FRAMES = 'h120;
@@ -405,6 +412,69 @@ localparam integer REG_UART_DIV = 'h1a8;
 localparam integer REG_UART_DIV_DIV_LSB = 0;
 localparam integer REG_UART_DIV_DIV_W = 16;
 localparam [15:0] REG_UART_DIV_DIV_RST = 16'd868;
+
+// CAM_CONTROL (RW): camera source and Bayer pattern; sampled at FRAME_VALID's rise (pattern) and used between frames (source)
+localparam integer REG_CAM_CONTROL = 'h1b0;
+localparam integer REG_CAM_CONTROL_SOURCE_LSB = 0;
+localparam integer REG_CAM_CONTROL_SOURCE_W = 1;
+localparam [0:0] REG_CAM_CONTROL_SOURCE_RST = 1'd0;
+localparam integer REG_CAM_CONTROL_PATTERN_LSB = 8;
+localparam integer REG_CAM_CONTROL_PATTERN_W = 2;
+localparam [1:0] REG_CAM_CONTROL_PATTERN_RST = 2'd0;
+
+// CAM_GAIN_R (RW): camera_balance gain_r_i, sampled with a frame's first pixel
+localparam integer REG_CAM_GAIN_R = 'h1b4;
+localparam integer REG_CAM_GAIN_R_GAIN_LSB = 0;
+localparam integer REG_CAM_GAIN_R_GAIN_W = 12;
+localparam [11:0] REG_CAM_GAIN_R_GAIN_RST = 12'd256;
+
+// CAM_GAIN_G (RW): camera_balance gain_g_i
+localparam integer REG_CAM_GAIN_G = 'h1b8;
+localparam integer REG_CAM_GAIN_G_GAIN_LSB = 0;
+localparam integer REG_CAM_GAIN_G_GAIN_W = 12;
+localparam [11:0] REG_CAM_GAIN_G_GAIN_RST = 12'd256;
+
+// CAM_GAIN_B (RW): camera_balance gain_b_i
+localparam integer REG_CAM_GAIN_B = 'h1bc;
+localparam integer REG_CAM_GAIN_B_GAIN_LSB = 0;
+localparam integer REG_CAM_GAIN_B_GAIN_W = 12;
+localparam [11:0] REG_CAM_GAIN_B_GAIN_RST = 12'd256;
+
+// ERR_CAM (RO): camera front end errors (docs/camera.md section 2.2)
+localparam integer REG_ERR_CAM = 'h1c0;
+localparam integer REG_ERR_CAM_SENSOR_LSB = 0;
+localparam integer REG_ERR_CAM_SENSOR_W = 5;
+localparam [4:0] REG_ERR_CAM_SENSOR_RST = 5'd0;
+localparam integer REG_ERR_CAM_OVERFLOW_LSB = 5;
+localparam integer REG_ERR_CAM_OVERFLOW_W = 1;
+localparam [0:0] REG_ERR_CAM_OVERFLOW_RST = 1'd0;
+localparam integer REG_ERR_CAM_DEMOSAIC_LSB = 8;
+localparam integer REG_ERR_CAM_DEMOSAIC_W = 5;
+localparam [4:0] REG_ERR_CAM_DEMOSAIC_RST = 5'd0;
+
+// CAM_SIZE (RO): the size the sensor really sent (docs/camera.md section 2.3)
+localparam integer REG_CAM_SIZE = 'h1c4;
+localparam integer REG_CAM_SIZE_W_LSB = 0;
+localparam integer REG_CAM_SIZE_W_W = 11;
+localparam [10:0] REG_CAM_SIZE_W_RST = 11'd0;
+localparam integer REG_CAM_SIZE_H_LSB = 16;
+localparam integer REG_CAM_SIZE_H_W = 10;
+localparam [9:0] REG_CAM_SIZE_H_RST = 10'd0;
+
+// CAM_FRAMES (RO): sensor frames
+localparam integer REG_CAM_FRAMES = 'h1c8;
+localparam integer REG_CAM_FRAMES_COUNT_LSB = 0;
+localparam integer REG_CAM_FRAMES_COUNT_W = 16;
+localparam [15:0] REG_CAM_FRAMES_COUNT_RST = 16'd0;
+
+// CAM_BAD (RO): sensor faults; cleared by ERR_CLEAR.CAM
+localparam integer REG_CAM_BAD = 'h1cc;
+localparam integer REG_CAM_BAD_FRAMES_LSB = 0;
+localparam integer REG_CAM_BAD_FRAMES_W = 16;
+localparam [15:0] REG_CAM_BAD_FRAMES_RST = 16'd0;
+localparam integer REG_CAM_BAD_LINES_LSB = 16;
+localparam integer REG_CAM_BAD_LINES_W = 16;
+localparam [15:0] REG_CAM_BAD_LINES_RST = 16'd0;
 
 // SRAM map (docs/system.md): the image ring and the pair-list banks.
 localparam integer SRAM_ADDR_W = 20;

@@ -22,7 +22,10 @@ module helios_top #(
   parameter integer FEAT_FIFO_LOG2     = 12,  // matcher feature FIFO (4096 holds a frame's)
   parameter integer LIST_FIFO_LOG2     = 6,   // LIST_DATA words
   parameter integer STREAK_FIFO_LOG2   = 10,  // STREAK_DATA records
-  parameter integer UART_FIFO_LOG2     = 5    // UART byte queue, 2..5 (a setpoint packet is 19 bytes)
+  parameter integer UART_FIFO_LOG2     = 5,   // UART byte queue, 2..5 (a setpoint packet is 19 bytes)
+  parameter integer CAMERA             = 1,   // 1: the camera front end (docs/camera.md) takes the
+                                              //   sensor bus cam_*_i, selected by CAM_CONTROL.SOURCE
+  parameter integer CAM_FIFO_LOG2      = 5    // the front end's sensor FIFO, 2..10 entries (log2)
 ) (
   input  wire        clk,
   input  wire        rst,
@@ -33,6 +36,13 @@ module helios_top #(
   output wire        s_axis_cam_tready,
   input  wire        s_axis_cam_tlast,
   input  wire        s_axis_cam_tuser,
+
+  // Camera: the MT9V022's parallel bus (docs/camera.md section 1), used with CAMERA = 1 and
+  // CAM_CONTROL.SOURCE = 1; one sample per cycle with cam_pix_ce_i high.
+  input  wire        cam_pix_ce_i,
+  input  wire        cam_fv_i,       // FRAME_VALID
+  input  wire        cam_lv_i,       // LINE_VALID
+  input  wire [9:0]  cam_data_i,     // DOUT[9:0]
 
   // Register bus.
   input  wire [11:0] s_axil_awaddr,
@@ -79,6 +89,9 @@ module helios_top #(
     if (STREAK_FIFO_LOG2 < 2 || STREAK_FIFO_LOG2 > 14) begin : gen_bad_streak_fifo
       $error("helios_top: STREAK_FIFO_LOG2 must be in 2..14 (STREAK_LEVEL.RECORDS is 16 bits)");
     end
+    if (CAMERA < 0 || CAMERA > 1) begin : gen_bad_camera
+      $error("helios_top: CAMERA must be 0 or 1");
+    end
     if (LIST_FIFO_LOG2 < 2 || LIST_FIFO_LOG2 > 7 || (1 << LIST_FIFO_LOG2) < PQ_N + 1) begin : gen_bad_list_fifo
       $error("helios_top: LIST_FIFO_LOG2 must be in 2..7 and hold a whole list (PQ_N + 1 words)");
     end
@@ -99,7 +112,15 @@ module helios_top #(
   wire [15:0]         pred_b;
   wire [COLORS-1:0]   box_en;
   wire [8*COLORS-1:0] h_lo, h_hi, s_lo, s_hi, v_lo, v_hi;
-  wire [3:0]          err_clear;
+  wire [4:0]          err_clear;
+  wire                cam_source;
+  wire [1:0]          cam_pattern;
+  wire [11:0]         cam_gain_r, cam_gain_g, cam_gain_b;
+  wire [4:0]          err_cam_sensor, err_cam_demosaic;
+  wire                err_cam_overflow;
+  wire [10:0]         cam_size_w;
+  wire [9:0]          cam_size_h;
+  wire [15:0]         cam_frames, cam_bad_frames, cam_bad_lines;
   wire [15:0]         uart_div;
 
   wire [5:0]  irq_set;
@@ -137,7 +158,8 @@ module helios_top #(
     .P       (P),
     .COLORS  (COLORS),
     .PQ_N    (PQ_N),
-    .SRAM_LAT(SRAM_LAT)
+    .SRAM_LAT(SRAM_LAT),
+    .CAMERA  (CAMERA)
   ) u_regs (
     .clk               (clk),
     .rst               (rst),
@@ -184,6 +206,11 @@ module helios_top #(
     .v_hi_o            (v_hi),
     .err_clear_o       (err_clear),
     .uart_div_o        (uart_div),
+    .cam_source_o      (cam_source),
+    .cam_pattern_o     (cam_pattern),
+    .cam_gain_r_o      (cam_gain_r),
+    .cam_gain_g_o      (cam_gain_g),
+    .cam_gain_b_o      (cam_gain_b),
     .irq_o             (irq_o),
     .irq_set_i         (irq_set),
     .cam_active_i      (cam_active),
@@ -205,8 +232,16 @@ module helios_top #(
     .tm_overflow_i     (tm_overflow),
     .cnt_streak_i      (cnt_streak),
     .streak_dropped_i  (streak_dropped),
-    .cnt_cam_stall_i   (s_axis_cam_tvalid && !s_axis_cam_tready),
+    .cnt_cam_stall_i   (cam_in_valid && !cam_in_ready),
     .cnt_list_lost_i   (cnt_list_lost),
+    .err_cam_sensor_i  (err_cam_sensor),
+    .err_cam_overflow_i(err_cam_overflow),
+    .err_cam_demosaic_i(err_cam_demosaic),
+    .cam_size_w_i      (cam_size_w),
+    .cam_size_h_i      (cam_size_h),
+    .cam_frames_i      (cam_frames),
+    .cam_bad_frames_i  (cam_bad_frames),
+    .cam_bad_lines_i   (cam_bad_lines),
     .list_data_i       (list_data),
     .list_level_i      (list_level),
     .list_pop_o        (list_pop),
@@ -236,20 +271,95 @@ module helios_top #(
   wire pq_run     = harris_run && pq_en;
   wire color_run  = color_en && (mode != REG_MODE_HOVER[1:0]);
 
+  // ---- Camera source: the RGB565 stream, or the sensor bus through the front end -------------
+  // The front end (thesis 2.5.2: the Spartan-3's demosaicing, balance and RGB565) turns the
+  // sensor's frames into the same RGB565 stream, so everything behind the source select is the
+  // same for both. While the RGB565 stream is selected the front end's frames are taken and
+  // dropped, so its FIFO never overflows; while the sensor is selected s_axis_cam waits.
+  wire [15:0] cam_in_data;
+  wire        cam_in_valid, cam_in_ready, cam_in_last, cam_in_user;
+  wire        cam_fork_in_ready;
+  wire        use_sensor;
+
+  generate
+    if (CAMERA == 1) begin : gen_camera
+      wire [15:0] front_data;
+      wire        front_valid, front_last, front_user;
+
+      assign use_sensor = (cam_source == REG_SOURCE_SENSOR[0]);
+
+      camera_front #(
+        .WIDTH          (MAX_W),
+        .HEIGHT         (MAX_H),
+        .DATA_W         (10),
+        .FIFO_DEPTH_LOG2(CAM_FIFO_LOG2)
+      ) u_camera (
+        .clk           (clk),
+        .rst           (core_rst),
+        .pix_ce_i      (cam_pix_ce_i),
+        .fv_i          (cam_fv_i),
+        .lv_i          (cam_lv_i),
+        .data_i        (cam_data_i),
+        .width_i       (width),
+        .height_i      (height),
+        .pattern_i     (cam_pattern),
+        .gain_r_i      (cam_gain_r),
+        .gain_g_i      (cam_gain_g),
+        .gain_b_i      (cam_gain_b),
+        .err_clear_i   (err_clear[REG_ERR_CLEAR_CAM_LSB]),
+        .m_axis_tdata  (front_data),
+        .m_axis_tvalid (front_valid),
+        .m_axis_tready (use_sensor ? cam_in_ready : 1'b1),
+        .m_axis_tlast  (front_last),
+        .m_axis_tuser  (front_user),
+        .sensor_err_o  (err_cam_sensor),
+        .demosaic_err_o(err_cam_demosaic),
+        .overflow_o    (err_cam_overflow),
+        .frames_o      (cam_frames),
+        .bad_frames_o  (cam_bad_frames),
+        .bad_lines_o   (cam_bad_lines),
+        .size_w_o      (cam_size_w),
+        .size_h_o      (cam_size_h)
+      );
+
+      assign cam_in_data  = use_sensor ? front_data : s_axis_cam_tdata;
+      assign cam_in_valid = use_sensor ? front_valid : s_axis_cam_tvalid;
+      assign cam_in_last  = use_sensor ? front_last : s_axis_cam_tlast;
+      assign cam_in_user  = use_sensor ? front_user : s_axis_cam_tuser;
+    end else begin : gen_no_camera
+      assign use_sensor       = 1'b0;
+      assign cam_in_data      = s_axis_cam_tdata;
+      assign cam_in_valid     = s_axis_cam_tvalid;
+      assign cam_in_last      = s_axis_cam_tlast;
+      assign cam_in_user      = s_axis_cam_tuser;
+      assign err_cam_sensor   = 5'd0;
+      assign err_cam_demosaic = 5'd0;
+      assign err_cam_overflow = 1'b0;
+      assign cam_frames       = 16'd0;
+      assign cam_bad_frames   = 16'd0;
+      assign cam_bad_lines    = 16'd0;
+      assign cam_size_w       = 11'd0;
+      assign cam_size_h       = 10'd0;
+      wire unused_camera = ^{cam_pix_ce_i, cam_fv_i, cam_lv_i, cam_data_i, cam_source,
+                             cam_pattern, cam_gain_r, cam_gain_g, cam_gain_b,
+                             err_clear[REG_ERR_CLEAR_CAM_LSB]};
+    end
+  endgenerate
+
   // ---- Camera input: frame accounting and the fork to the two paths ---------------------------
   // Nothing is taken while the cores are in reset, so no pixel is swallowed by a stage that
   // forgets it.
-  wire        cam_fork_in_ready;
-  assign s_axis_cam_tready = cam_fork_in_ready && !core_rst;
-  wire        cam_hs = s_axis_cam_tvalid && s_axis_cam_tready;
+  assign cam_in_ready      = cam_fork_in_ready && !core_rst;
+  assign s_axis_cam_tready = cam_in_ready && !use_sensor;
+  wire        cam_hs = cam_in_valid && cam_in_ready;
   reg         cam_active_q;
   reg  [9:0]  cam_lines_q;     // lines of the current frame taken
   reg  [9:0]  cam_height_q;    // its height, sampled with its first pixel
   wire [9:0]  cam_height_in = (height < 10'd1) ? 10'd1 : height;
-  wire        cam_sof       = cam_hs && s_axis_cam_tuser;
+  wire        cam_sof       = cam_hs && cam_in_user;
   wire [9:0]  cam_lines_now = cam_sof ? 10'd0 : cam_lines_q;
   wire [9:0]  cam_h_now     = cam_sof ? cam_height_in : cam_height_q;
-  wire        cam_eof       = cam_hs && s_axis_cam_tlast && (cam_active_q || cam_sof) &&
+  wire        cam_eof       = cam_hs && cam_in_last && (cam_active_q || cam_sof) &&
                               (cam_lines_now + 10'd1 == cam_h_now);
 
   always @(posedge clk) begin
@@ -259,7 +369,7 @@ module helios_top #(
       cam_height_q <= 10'd1;
     end else begin
       if (cam_sof) cam_height_q <= cam_height_in;
-      if (cam_hs && s_axis_cam_tlast) cam_lines_q <= cam_lines_now + 10'd1;
+      if (cam_hs && cam_in_last) cam_lines_q <= cam_lines_now + 10'd1;
       else if (cam_sof) cam_lines_q <= 10'd0;
       if (cam_eof) cam_active_q <= 1'b0;
       else if (cam_sof) cam_active_q <= 1'b1;
@@ -279,11 +389,11 @@ module helios_top #(
   ) u_cam_fork (
     .clk          (clk),
     .rst          (core_rst),
-    .s_axis_tdata (s_axis_cam_tdata),
-    .s_axis_tvalid(s_axis_cam_tvalid && !core_rst),
+    .s_axis_tdata (cam_in_data),
+    .s_axis_tvalid(cam_in_valid && !core_rst),
     .s_axis_tready(cam_fork_in_ready),
-    .s_axis_tlast (s_axis_cam_tlast),
-    .s_axis_tuser (s_axis_cam_tuser),
+    .s_axis_tlast (cam_in_last),
+    .s_axis_tuser (cam_in_user),
     .m_axis_tdata (cam_fork_data),
     .m_axis_tvalid(cam_fork_valid),
     .m_axis_tready(cam_fork_ready),

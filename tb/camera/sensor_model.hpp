@@ -96,6 +96,19 @@ double free_share(double p, unsigned max_burst);
 // `stall` thin the enables further.
 SensorClock sensor_clock_for(const StallConfig& stall);
 
+// The sensor-bus inputs of a verilated model: pix_ce_i, fv_i, lv_i, data_i of a camera core, or
+// the same names behind a prefix on a top (HELIOS_SENSOR_PINS(dut, cam_)).
+struct SensorPins {
+    CData* ce;
+    CData* fv;
+    CData* lv;
+    SData* data;
+};
+#define HELIOS_SENSOR_PINS(dut, prefix)                                                          \
+    ::helios::tb::SensorPins {                                                                   \
+        &(dut).prefix##pix_ce_i, &(dut).prefix##fv_i, &(dut).prefix##lv_i, &(dut).prefix##data_i \
+    }
+
 // Drives pix_ce_i, fv_i, lv_i and data_i of a core from queued samples; with nothing queued the
 // pixel clock stops (pix_ce_i stays 0), so the core sees exactly the queued samples, which is what
 // the golden model is fed.
@@ -103,7 +116,9 @@ template <class Model>
 class SensorDriver : public Agent {
 public:
     SensorDriver(Model& dut, SensorClock clock)
-        : dut_(dut),
+        : SensorDriver(SensorPins{&dut.pix_ce_i, &dut.fv_i, &dut.lv_i, &dut.data_i}, clock) {}
+    SensorDriver(SensorPins pins, SensorClock clock)
+        : pins_(pins),
           clock_(clock),
           stall_(clock.idle, clock.max_burst, clock.seed, kStream),
           junk_(make_rng(clock.seed, kStream + 1)) {
@@ -133,16 +148,16 @@ public:
         if (ce) acc_ -= clock_.den;
         if (ce && stall_.stall()) ce = false;
         if (!ce || next_ >= queue_.size()) {
-            dut_.pix_ce_i = 0;
+            *pins_.ce = 0;
             poison();
             return;
         }
         const golden::SensorSample s = queue_[next_++];
         if (on_sample) on_sample(driven_.size());
-        dut_.pix_ce_i = 1;
-        dut_.fv_i = s.fv;
-        dut_.lv_i = s.lv;
-        dut_.data_i = s.data;
+        *pins_.ce = 1;
+        *pins_.fv = s.fv;
+        *pins_.lv = s.lv;
+        *pins_.data = s.data;
         driven_.push_back(s);
         cycles_.push_back(cycle);
     }
@@ -153,19 +168,19 @@ private:
     static constexpr uint64_t kStream = 0x53454e534f52;  // "SENSOR"
 
     void idle_bus() {
-        dut_.pix_ce_i = 0;
-        dut_.fv_i = 0;
-        dut_.lv_i = 0;
-        dut_.data_i = 0;
+        *pins_.ce = 0;
+        *pins_.fv = 0;
+        *pins_.lv = 0;
+        *pins_.data = 0;
     }
     void poison() {
         const uint64_t j = junk_();
-        dut_.fv_i = (j >> 20) & 1;
-        dut_.lv_i = (j >> 21) & 1;
-        dut_.data_i = j & 0x3ff;
+        *pins_.fv = (j >> 20) & 1;
+        *pins_.lv = (j >> 21) & 1;
+        *pins_.data = j & 0x3ff;
     }
 
-    Model& dut_;
+    SensorPins pins_;
     SensorClock clock_;
     StallGen stall_;
     std::mt19937_64 junk_;

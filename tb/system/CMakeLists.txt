@@ -3,10 +3,11 @@
 # map's own table, and the RTL back end of the on-board software (helios_tb_system).
 add_library(helios_tb_system STATIC src/rtl_device.cpp)
 target_include_directories(helios_tb_system PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(helios_tb_system PUBLIC helios_tb helios_sw_system PRIVATE helios_tb_tm
+target_link_libraries(helios_tb_system PUBLIC helios_tb helios_sw_system helios_tb_camera PRIVATE helios_tb_tm
     helios_model_Vhelios_top)
 
-add_executable(test_system_rtl tests/test_registers.cpp tests/test_system.cpp)
+add_executable(test_system_rtl tests/test_registers.cpp tests/test_system.cpp
+    tests/test_system_raw.cpp)
 target_link_libraries(test_system_rtl PRIVATE helios_tb_system helios_tb_tm helios_golden_system
     helios_golden_color helios_data opencv_imgproc opencv_imgcodecs helios_tb_gtest
     helios_model_Vhelios_top)

@@ -2,10 +2,12 @@
 // One frame through the golden models, as the system top would process it.
 #include "helios/golden/system_device.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 #include "helios/formats/harris.hpp"
+#include "helios/golden/camera.hpp"
 #include "helios/golden/harris.hpp"
 #include "helios/golden/hsv.hpp"
 #include "helios/golden/hsv_threshold.hpp"
@@ -42,6 +44,20 @@ void GoldenDevice::rebuild_labels() {
     const std::array<HsvBounds, 2> b{bounds_of(label_boxes_[0]), bounds_of(label_boxes_[1])};
     for (size_t w = 0; w < kWords; ++w)
         label_lut_[w] = hsv_label(rgb565_to_hsv(static_cast<uint16_t>(w)), b);
+}
+
+sw::system::HardwareFrame GoldenDevice::process_raw(std::span<const uint16_t> raw) {
+    if (!configured_) throw std::logic_error("golden device: process_raw() before configure()");
+    const int W = settings_.width, H = settings_.height;
+    if (raw.size() != static_cast<size_t>(W) * static_cast<size_t>(H))
+        throw std::invalid_argument("golden device: raw frame of " + std::to_string(raw.size()) +
+                                    " pixels for a " + std::to_string(W) + "x" + std::to_string(H) +
+                                    " setting");
+    cv::Mat m(H, W, CV_16UC1);
+    std::copy(raw.begin(), raw.end(), m.ptr<uint16_t>(0));
+    const std::vector<uint16_t> rgb565 =
+        camera_front(m, settings_.camera.pattern, settings_.camera.gains, sw::system::kSensorBits);
+    return process(rgb565);
 }
 
 sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565) {

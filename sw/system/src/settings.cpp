@@ -45,6 +45,10 @@ void validate(const Settings& s) {
              ") does not fit " + std::to_string(hr::TmPred::width) + " signed bits");
     for (const HsvBox& b : s.colors)
         if (b.h_lo > 179 || b.h_hi > 179) fail("a color box's hue is outside 0..179");
+    for (const uint16_t g : {s.camera.gains.r, s.camera.gains.g, s.camera.gains.b})
+        if (!hr::CamGain::fits(g))
+            fail("camera gain " + std::to_string(g) + " does not fit U4.8 (" +
+                 std::to_string(hr::CamGain::width) + " bits)");
 }
 
 }  // namespace helios::sw::system

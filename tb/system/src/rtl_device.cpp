@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <opencv2/core.hpp>
+
 #include "Vhelios_top.h"
 #include "helios/formats/pq.hpp"
 #include "helios/formats/registers.hpp"
@@ -30,8 +32,11 @@ struct RtlDevice::Impl {
           camera(HELIOS_AXIS_SLAVE(sim.dut(), s_axis_cam), o.camera),
           sram(sim.dut(), 3, size_t{1} << formats::sram::kAddrBits, o.seed),
           bus(HELIOS_AXIL_SIGNALS(sim.dut(), s_axil)),
-          uart(&sim.dut().uart_tx_o, hr::kUartDivDefault) {
+          uart(&sim.dut().uart_tx_o, hr::kUartDivDefault),
+          sensor(HELIOS_SENSOR_PINS(sim.dut(), cam_), o.sensor_clock) {
+        o.sensor_timing.check();
         sim.add(camera);
+        sim.add(sensor);
         sim.add(sram);
         sim.add(bus);
         sim.add(uart);
@@ -70,13 +75,27 @@ struct RtlDevice::Impl {
     SramModel<Vhelios_top> sram;
     AxilMaster bus;
     UartMonitor uart;
-    std::optional<Settings> written;  // what the registers hold
-    uint64_t frames = 0;              // process() calls
-    uint64_t hw_frames = 0;           // frames since the hardware's last (soft) reset
+    SensorDriver<Vhelios_top> sensor;
+    std::optional<Settings> written;
+    bool sensor_source = false;  // CAM_CONTROL.SOURCE as written
+    // After a (soft) reset the sensor interface waits for FRAME_VALID low before a frame.
+    bool sensor_needs_blanking = true;  // what the registers hold
+    uint64_t frames = 0;                // process() calls
+    uint64_t hw_frames = 0;             // frames since the hardware's last (soft) reset
     // The sizes of the hardware's last two frames, older first (the matcher's image pair).
     std::array<std::pair<int, int>, 2> sizes{};
     uint64_t reads = 0;
 };
+
+namespace {
+
+uint32_t camera_control(bool sensor, formats::camera::BayerPattern p) {
+    return static_cast<uint32_t>(
+        hr::CamControlSource::put(sensor ? hr::kSourceSensor : hr::kSourceRgb565) |
+        hr::CamControlPattern::put(formats::camera::pattern_code(p)));
+}
+
+}  // namespace
 
 RtlDevice::RtlDevice(RtlDeviceOptions options) : impl_(std::make_unique<Impl>(options)) {
     // Every cause interrupts; software reads IRQ_STATUS to see which.
@@ -124,6 +143,11 @@ void RtlDevice::configure(const Settings& s) {
     if (!d.written || d.written->features != s.features ||
         d.written->color_enable != s.color_enable)
         d.write(hr::kControl, control);
+    if (!d.written || d.written->camera.pattern != s.camera.pattern)
+        d.write(hr::kCamControl, camera_control(d.sensor_source, s.camera.pattern));
+    put(hr::kCamGainR, s.camera.gains.r, &Settings::camera);
+    put(hr::kCamGainG, s.camera.gains.g, &Settings::camera);
+    put(hr::kCamGainB, s.camera.gains.b, &Settings::camera);
     for (unsigned c = 0; c < s.colors.size(); ++c) {
         const sw::system::HsvBox& b = s.colors[c];
         if (d.written && d.written->colors[c] == b) continue;
@@ -146,12 +170,74 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
         throw std::invalid_argument("rtl device: frame of " + std::to_string(rgb565.size()) +
                                     " pixels for a " + std::to_string(s.width) + "x" +
                                     std::to_string(s.height) + " setting");
+    if (d.sensor_source) {
+        d.write(hr::kCamControl, camera_control(false, s.camera.pattern));
+        d.sensor_source = false;
+    }
     const uint64_t k = d.frames++;
     const uint64_t hk = d.hw_frames++;
     d.sizes = {d.sizes[1], {s.width, s.height}};
     if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
 
+    std::vector<RtlEvent> events;
+    const size_t starts_before = d.camera.user_cycles().size();
+    d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
+    HardwareFrame out = collect(k, hk, events);
+    finish_stats(k, d.camera.user_cycles().at(starts_before), d.camera.last_cycle(),
+                 std::move(events));
+    out.cycles = stats_.cycles;
+    return out;
+}
+
+HardwareFrame RtlDevice::process_raw(std::span<const uint16_t> raw) {
+    Impl& d = *impl_;
+    if (!d.written) configure(Settings{});
+    const Settings& s = *d.written;
+    if (raw.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height))
+        throw std::invalid_argument("rtl device: raw frame of " + std::to_string(raw.size()) +
+                                    " pixels for a " + std::to_string(s.width) + "x" +
+                                    std::to_string(s.height) + " setting");
+    if (!d.sensor_source) {
+        d.write(hr::kCamControl, camera_control(true, s.camera.pattern));
+        d.sensor_source = true;
+    }
+    const uint64_t k = d.frames++;
+    const uint64_t hk = d.hw_frames++;
+    d.sizes = {d.sizes[1], {s.width, s.height}};
+    if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
+        d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
+
+    if (d.sensor_needs_blanking) {
+        d.sensor.push(blanking_samples(2));
+        d.sensor_needs_blanking = false;
+    }
+    SensorFrame frame;
+    frame.raw = cv::Mat(s.height, s.width, CV_16UC1);
+    std::copy(raw.begin(), raw.end(), frame.raw.ptr<uint16_t>(0));
+    const std::vector<golden::SensorSample> samples =
+        sensor_samples(frame, d.opt.sensor_timing, d.opt.seed + k);
+    size_t last_pixel = 0;
+    for (size_t i = 0; i < samples.size(); ++i)
+        if (samples[i].lv) last_pixel = i;
+    const size_t base = d.sensor.queue().size();
+    d.sensor.push(samples);
+
+    std::vector<RtlEvent> events;
+    HardwareFrame out = collect(k, hk, events);
+    out.status.camera_err = d.read(hr::kErrCam);
+    const std::vector<uint64_t>& at = d.sensor.driven_cycles();
+    if (at.size() <= base + last_pixel)
+        throw std::runtime_error("rtl device: raw frame " + std::to_string(k) +
+                                 " finished before the sensor sent its last pixel");
+    finish_stats(k, at[base], at[base + last_pixel], std::move(events));
+    out.cycles = stats_.cycles;
+    return out;
+}
+
+HardwareFrame RtlDevice::collect(uint64_t k, uint64_t hk, std::vector<RtlEvent>& events) {
+    Impl& d = *impl_;
+    const Settings& s = *d.written;
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
     // The matcher sees every frame (docs/system.md): list n matches frame n-1 into frame n.
     bool want_pairs = tm && hk > 0;
@@ -163,18 +249,18 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     HardwareFrame out;
     out.index = k;
     d.reads = 0;
-    std::vector<RtlEvent> events;
-    const size_t starts_before = d.camera.user_cycles().size();
-    d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
     const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
 
     while (want_pairs || want_list || want_streaks || want_features || want_frame) {
         auto& dut = d.sim.dut();
         if (!dut.irq_o && !d.sim.run_until([&] { return d.sim.dut().irq_o != 0; },
                                            deadline > d.sim.cycle() ? deadline - d.sim.cycle() : 0))
-            throw std::runtime_error("rtl device: frame " + std::to_string(k) +
-                                     " not finished within " + std::to_string(d.opt.watchdog) +
-                                     " cycles");
+            throw std::runtime_error(
+                "rtl device: frame " + std::to_string(k) + " not finished within " +
+                std::to_string(d.opt.watchdog) + " cycles (waiting for" +
+                (want_frame ? " FRAME_DONE" : "") + (want_features ? " FEATURES_DONE" : "") +
+                (want_pairs ? " PAIRS_DONE" : "") + (want_list ? " LIST_READY" : "") +
+                (want_streaks ? " STREAKS_READY" : "") + ")");
         const uint64_t irq_cycle = d.sim.cycle();
         const uint32_t cause = d.read(hr::kIrqStatus);
         d.write(hr::kIrqStatus, cause);
@@ -238,19 +324,22 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     out.status.tm_overflow = d.read(hr::kCntTmOverflow);
     out.status.streak_dropped = d.read(hr::kCntStreakDropped);
 
-    const uint64_t start = d.camera.user_cycles().at(starts_before);
+    return out;
+}
+
+void RtlDevice::finish_stats(uint64_t k, uint64_t start, uint64_t last_pixel,
+                             std::vector<RtlEvent> events) {
+    Impl& d = *impl_;
     stats_.cycles = d.sim.cycle() - start;
-    stats_.camera_cycles = d.camera.last_cycle() - start + 1;
+    stats_.camera_cycles = last_pixel - start + 1;
     stats_.register_reads = d.reads;
-    events.push_back({d.camera.last_cycle(), "last pixel"});
+    events.push_back({last_pixel, "last pixel"});
     for (RtlEvent& e : events) e.cycle -= start;
     std::sort(events.begin(), events.end(),
               [](const RtlEvent& a, const RtlEvent& b) { return a.cycle < b.cycle; });
     stats_.events = std::move(events);
-    out.cycles = stats_.cycles;
     if (!d.opt.trace_path.empty() && k == d.opt.trace_last) d.sim.close_trace();
     if (!d.sram.ok()) throw std::runtime_error("rtl device: " + d.sram.error());
-    return out;
 }
 
 std::array<sw::system::GrayImage, 2> RtlDevice::matcher_images() {
@@ -294,10 +383,11 @@ void RtlDevice::abort_frame(std::span<const uint16_t> rgb565, size_t pixels) {
     d.write(hr::kControl,
             d.read(hr::kControl) | static_cast<uint32_t>(hr::ControlSoftReset::put(1)));
     for (int i = 0; i < 16; ++i) d.sim.tick();
-    d.write(hr::kErrClear, 0xF);
+    d.write(hr::kErrClear, 0x1F);
     d.write(hr::kIrqStatus, 0x3F);
     d.write(hr::kCntClear, 1);
     d.hw_frames = 0;
+    d.sensor_needs_blanking = true;
     ++d.frames;
 }
 

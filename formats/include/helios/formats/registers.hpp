@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <span>
 
+#include "helios/formats/camera.hpp"
 #include "helios/formats/field.hpp"
 
 // rtl/system/helios_regs.vh (the RTL decode's localparams) and docs/registers.md are generated
@@ -22,7 +23,7 @@ enum class Access {
 };
 
 // A field's reset value may be a build parameter of the top rather than a constant.
-enum class Reset { kValue, kMaxWidth, kMaxHeight, kPes, kColors, kPqN, kSramLat };
+enum class Reset { kValue, kMaxWidth, kMaxHeight, kPes, kColors, kPqN, kSramLat, kCamera };
 
 struct FieldDesc {
     const char* name;
@@ -112,6 +113,14 @@ inline constexpr uint32_t kStreakLevel = 0x19C;
 inline constexpr uint32_t kUartTx = 0x1A0;
 inline constexpr uint32_t kUartStatus = 0x1A4;
 inline constexpr uint32_t kUartDiv = 0x1A8;
+inline constexpr uint32_t kCamControl = 0x1B0;
+inline constexpr uint32_t kCamGainR = 0x1B4;
+inline constexpr uint32_t kCamGainG = 0x1B8;
+inline constexpr uint32_t kCamGainB = 0x1BC;
+inline constexpr uint32_t kErrCam = 0x1C0;
+inline constexpr uint32_t kCamSize = 0x1C4;
+inline constexpr uint32_t kCamFrames = 0x1C8;
+inline constexpr uint32_t kCamBad = 0x1CC;
 
 // ---- Fields -------------------------------------------------------------------------------
 using Whole = Field<0, 32>;
@@ -122,6 +131,7 @@ using BuildPes = Field<0, 4>;
 using BuildColors = Field<4, 4>;
 using BuildPqN = Field<8, 8>;
 using BuildSramLat = Field<16, 4>;
+using BuildCamera = Field<20, 1>;
 using MaxSizeW = Field<0, 11>;
 using MaxSizeH = Field<16, 10>;
 using ControlHarrisEn = Field<0, 1>;
@@ -158,6 +168,7 @@ using ErrClearHarris = Field<0, 1>;
 using ErrClearTm = Field<1, 1>;
 using ErrClearStreak = Field<2, 1>;
 using ErrClearPq = Field<3, 1>;
+using ErrClearCam = Field<4, 1>;
 using CntClearAll = Field<0, 1>;
 using ListLevel = Field<0, 8>;
 using StreakEndDropped = Field<31, 1>;
@@ -170,6 +181,21 @@ using UartLevel = Field<0, 6>;
 using UartFull = Field<8, 1>;
 using UartBusy = Field<9, 1>;
 using UartDiv = Field<0, 16>;
+using CamControlSource = Field<0, 1>;
+using CamControlPattern = Field<8, camera::kPatternBits>;  // formats::camera::pattern_code
+using CamGain = Field<0, camera::kGainBits>;               // U4.8, formats::camera
+using ErrCamSensor = Field<0, 5>;                          // helios::formats::framing layout
+using ErrCamOverflow = Field<5, 1>;
+using ErrCamDemosaic = Field<8, 5>;
+using CamSizeW = Field<0, 11>;
+using CamSizeH = Field<16, 10>;
+using CamFrames = Field<0, 16>;
+using CamBadFrames = Field<0, 16>;
+using CamBadLines = Field<16, 16>;
+
+// CAM_CONTROL.SOURCE: where the camera frames come from.
+inline constexpr uint32_t kSourceRgb565 = 0;  // the RGB565 stream s_axis_cam
+inline constexpr uint32_t kSourceSensor = 1;  // the MT9V022 bus through the camera front end
 
 // CONTROL.MODE: what feeds software (an enable bit only matters where the mode allows it).
 inline constexpr uint32_t kModeHover = 0;   // Harris, template matcher / priority queue
@@ -191,7 +217,9 @@ inline constexpr std::array kBuildFields{
     field<BuildPes>("PES", 0, "template-matcher processing elements (P)", Reset::kPes),
     field<BuildColors>("COLORS", 0, "colors the color path segments", Reset::kColors),
     field<BuildPqN>("PQ_N", 0, "priority-queue depth", Reset::kPqN),
-    field<BuildSramLat>("SRAM_LAT", 0, "SRAM read latency in cycles", Reset::kSramLat)};
+    field<BuildSramLat>("SRAM_LAT", 0, "SRAM read latency in cycles", Reset::kSramLat),
+    field<BuildCamera>("CAMERA", 0, "the camera front end (sensor bus input) is built in",
+                       Reset::kCamera)};
 inline constexpr std::array kMaxSizeFields{
     field<MaxSizeW>("MAX_W", 0, "largest frame width", Reset::kMaxWidth),
     field<MaxSizeH>("MAX_H", 0, "largest frame height", Reset::kMaxHeight)};
@@ -266,7 +294,8 @@ inline constexpr std::array kErrClearFields{
     field<ErrClearHarris>("HARRIS", 0, "write 1: clear ERR_HARRIS"),
     field<ErrClearTm>("TM", 0, "write 1: clear ERR_TM and the TM overflow count"),
     field<ErrClearStreak>("STREAK", 0, "write 1: clear ERR_STREAK and the streak drop count"),
-    field<ErrClearPq>("PQ", 0, "write 1: clear ERR_PQ")};
+    field<ErrClearPq>("PQ", 0, "write 1: clear ERR_PQ"),
+    field<ErrClearCam>("CAM", 0, "write 1: clear ERR_CAM and CAM_BAD")};
 inline constexpr std::array kCounterFields{
     field<Whole>("COUNT", 0, "saturating count since reset or CNT_CLEAR")};
 inline constexpr std::array kTmOverflowFields{field<Field<0, 24>>(
@@ -298,6 +327,26 @@ inline constexpr std::array kUartStatusFields{
     field<UartBusy>("BUSY", 0, "a byte is on the line")};
 inline constexpr std::array kUartDivFields{
     field<UartDiv>("DIV", kUartDivDefault, "clocks per bit (868: 115,200 baud at 100 MHz)")};
+
+inline constexpr std::array kCamControlFields{
+    field<CamControlSource>("SOURCE", kSourceRgb565,
+                            "0 the RGB565 stream, 1 the sensor bus (with BUILD.CAMERA; change it "
+                            "between frames)"),
+    field<CamControlPattern>("PATTERN", 0, "Bayer pattern: 0 RGGB, 1 GRBG, 2 GBRG, 3 BGGR")};
+inline constexpr std::array kCamGainFields{
+    field<CamGain>("GAIN", camera::kGainOne, "U4.8 colour-balance gain (256 = 1.0)")};
+inline constexpr std::array kErrCamFields{
+    field<ErrCamSensor>("SENSOR", 0, "sticky sensor-bus errors, docs/framing.md layout"),
+    field<ErrCamOverflow>("OVERFLOW", 0, "the sensor interface's FIFO lost a pixel"),
+    field<ErrCamDemosaic>("DEMOSAIC", 0, "sticky demosaicer stream errors, docs/framing.md")};
+inline constexpr std::array kCamSizeFields{
+    field<CamSizeW>("W", 0, "pixels of the first line of the sensor's last frame"),
+    field<CamSizeH>("H", 0, "lines of the sensor's last frame")};
+inline constexpr std::array kCamFramesFields{
+    field<CamFrames>("COUNT", 0, "sensor frames delivered whole since reset (wraps)")};
+inline constexpr std::array kCamBadFields{
+    field<CamBadFrames>("FRAMES", 0, "sensor frames cut for a fault (saturating)"),
+    field<CamBadLines>("LINES", 0, "sensor lines of a wrong length or place (saturating)")};
 
 inline constexpr std::array kColorRegs = [] {
     std::array<RegDesc, 3 * kMaxColors> r{};
@@ -388,6 +437,20 @@ inline constexpr auto kRegisters = [] {
         RegDesc{"UART_TX", kUartTx, Access::kWO, kUartTxFields, "autopilot link"},
         RegDesc{"UART_STATUS", kUartStatus, Access::kRO, kUartStatusFields, "autopilot link"},
         RegDesc{"UART_DIV", kUartDiv, Access::kRW, kUartDivFields, "autopilot link baud rate"},
+        RegDesc{"CAM_CONTROL", kCamControl, Access::kRW, kCamControlFields,
+                "camera source and Bayer pattern; sampled at FRAME_VALID's rise (pattern) and "
+                "used between frames (source)"},
+        RegDesc{"CAM_GAIN_R", kCamGainR, Access::kRW, kCamGainFields,
+                "camera_balance gain_r_i, sampled with a frame's first pixel"},
+        RegDesc{"CAM_GAIN_G", kCamGainG, Access::kRW, kCamGainFields, "camera_balance gain_g_i"},
+        RegDesc{"CAM_GAIN_B", kCamGainB, Access::kRW, kCamGainFields, "camera_balance gain_b_i"},
+        RegDesc{"ERR_CAM", kErrCam, Access::kRO, kErrCamFields,
+                "camera front end errors (docs/camera.md section 2.2)"},
+        RegDesc{"CAM_SIZE", kCamSize, Access::kRO, kCamSizeFields,
+                "the size the sensor really sent (docs/camera.md section 2.3)"},
+        RegDesc{"CAM_FRAMES", kCamFrames, Access::kRO, kCamFramesFields, "sensor frames"},
+        RegDesc{"CAM_BAD", kCamBad, Access::kRO, kCamBadFields,
+                "sensor faults; cleared by ERR_CLEAR.CAM"},
     };
     std::array<RegDesc, head.size() + kColorRegs.size() + tail.size()> all{};
     std::size_t i = 0;
@@ -405,6 +468,7 @@ struct BuildParams {
     uint32_t colors = 2;
     uint32_t pq_n = 20;
     uint32_t sram_lat = 3;
+    uint32_t camera = 1;
 };
 
 constexpr uint32_t field_reset(const FieldDesc& f, const BuildParams& b) {
@@ -423,6 +487,8 @@ constexpr uint32_t field_reset(const FieldDesc& f, const BuildParams& b) {
             return b.pq_n;
         case Reset::kSramLat:
             return b.sram_lat;
+        case Reset::kCamera:
+            return b.camera;
     }
     return 0;
 }

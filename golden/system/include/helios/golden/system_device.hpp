@@ -21,7 +21,9 @@ namespace helios::golden {
 // k-1's features in frame k, docs/tm.md) or the priority queue (docs/pq.md), and in parallel
 // RGB565 to HSV, the colour boxes and the streak finder (docs/color.md). The models describe a
 // clean stream, so the status is all zero and the frame takes no cycles. The link is a
-// loopback: what is sent is what arrives.
+// loopback: what is sent is what arrives. A raw frame goes through the camera front end's model
+// first (docs/camera.md: demosaicing, balance, RGB565 at kSensorBits), as a frame the sensor
+// interface delivered whole.
 class GoldenDevice : public sw::system::Device {
 public:
     GoldenDevice();
@@ -29,6 +31,7 @@ public:
     std::string name() const override { return "golden"; }
     void configure(const sw::system::Settings& settings) override;
     sw::system::HardwareFrame process(std::span<const uint16_t> rgb565) override;
+    sw::system::HardwareFrame process_raw(std::span<const uint16_t> raw) override;
     std::array<sw::system::GrayImage, 2> matcher_images() override;
     void send_link(std::span<const uint8_t> bytes) override;
     std::vector<uint8_t> received_link() override;

@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "helios/formats/camera.hpp"
 #include "helios/formats/feature.hpp"
 #include "helios/formats/tm.hpp"
 #include "helios/sw/color/streak.hpp"
@@ -41,6 +43,17 @@ inline constexpr int kMaxFrameHeight = 480;
 inline constexpr int kMinFrameWidth = 8;
 inline constexpr int kMinFrameHeight = 8;
 
+// The camera front end (docs/camera.md) for raw frames (Device::process_raw): the colour filter
+// the sensor has and the colour-balance gains (U4.8, 256 = 1.0). Unity gains and RGGB by default.
+struct CameraSettings {
+    formats::camera::BayerPattern pattern = formats::camera::BayerPattern::kRggb;
+    formats::camera::Gains gains;
+    friend bool operator==(const CameraSettings&, const CameraSettings&) = default;
+};
+
+// The pixel width of the sensor words process_raw takes (the MT9V022's DOUT[9:0]).
+inline constexpr int kSensorBits = 10;
+
 // Every run-time setting of the vision hardware (docs/registers.md gives each its register).
 // The defaults reproduce the thesis.
 struct Settings {
@@ -58,6 +71,7 @@ struct Settings {
     int pred_b = 0;
     bool color_enable = true;  // the colour path (HSV, thresholds, streaks)
     std::array<HsvBox, 2> colors{kRedBox, kCyanBox};
+    CameraSettings camera;
     friend bool operator==(const Settings&, const Settings&) = default;
 };
 
@@ -88,6 +102,7 @@ struct Status {
     uint8_t streak_frame_err = 0;
     uint32_t tm_overflow = 0;     // features lost to the template matcher's full FIFO
     uint32_t streak_dropped = 0;  // streak words lost to a full FIFO
+    uint32_t camera_err = 0;      // ERR_CAM: the camera front end's flags (raw frames)
     friend bool operator==(const Status&, const Status&) = default;
 };
 
@@ -121,6 +136,14 @@ public:
     // One camera frame (RGB565, raster order, settings.width x settings.height): the hardware
     // processes it and software collects what its interrupts announced.
     virtual HardwareFrame process(std::span<const uint16_t> rgb565) = 0;
+    // One raw frame as the sensor reads it out: kSensorBits-bit words in raster order,
+    // settings.width x settings.height, behind the colour filter settings.camera.pattern. The
+    // camera front end demosaics, balances and packs it to RGB565, and the frame goes on as in
+    // process(). A back end without a front end throws std::logic_error.
+    virtual HardwareFrame process_raw(std::span<const uint16_t> raw) {
+        (void)raw;
+        throw std::logic_error("device " + name() + ": no camera front end for raw frames");
+    }
     // The template matcher's two images of the last frame pair, read from its SRAM ring the way
     // software reads them through its memory port: {the previous frame (the features' image),
     // the frame just processed (the search image)}. Both empty before the second frame. The

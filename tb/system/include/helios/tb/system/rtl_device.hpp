@@ -12,12 +12,17 @@
 
 #include "helios/sw/system/device.hpp"
 #include "helios/tb/stall.hpp"
+#include "sensor_model.hpp"
 
 namespace helios::tb::system {
 
 struct RtlDeviceOptions {
-    uint64_t seed = 1;               // Verilator's initial state, and the stall patterns
-    StallConfig camera;              // idle cycles between camera pixels (default: none)
+    uint64_t seed = 1;   // Verilator's initial state, and the stall patterns
+    StallConfig camera;  // idle cycles between camera pixels (default: none)
+    // Raw frames (process_raw): the sensor's blanking, and its pixel clock as an enable of clk,
+    // by default the MT9V022's 26.67 MHz PIXCLK into the 100 MHz system clock (4 in 15).
+    SensorTiming sensor_timing;
+    SensorClock sensor_clock{4, 15, 0, 1, 1};
     uint64_t watchdog = 20'000'000;  // cycles a frame may take before the device gives up
     // FST trace of frames first..last (inclusive), if a path is given.
     std::string trace_path;
@@ -49,6 +54,10 @@ public:
     std::string name() const override { return "rtl"; }
     void configure(const sw::system::Settings& settings) override;
     sw::system::HardwareFrame process(std::span<const uint16_t> rgb565) override;
+    // The frame as the sensor sends it (sensor_samples with options.sensor_timing) on the
+    // top's sensor bus, CAM_CONTROL.SOURCE switched to the sensor for it. The cycles and events
+    // count from FRAME_VALID's rise; camera_cycles ends with the frame's last pixel sample.
+    sw::system::HardwareFrame process_raw(std::span<const uint16_t> raw) override;
     // Read from the SRAM model's image ring (docs/tm.md section 4), as software would through its
     // memory port.
     std::array<sw::system::GrayImage, 2> matcher_images() override;
@@ -72,6 +81,11 @@ public:
 
 private:
     struct Impl;
+    // What process() and process_raw() share once the frame is on its way: the interrupts
+    // handled until every result of the frame is in, and the status read.
+    sw::system::HardwareFrame collect(uint64_t k, uint64_t hk, std::vector<RtlEvent>& events);
+    void finish_stats(uint64_t k, uint64_t start, uint64_t last_pixel,
+                      std::vector<RtlEvent> events);
     std::unique_ptr<Impl> impl_;
     RtlFrameStats stats_;
 };
