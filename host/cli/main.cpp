@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
                     "lens (OpenCV YAML: camera_matrix, distortion_coefficients)");
     run->add_option("--config", r.config, "register settings (JSON, docs/run.md)");
     run->add_option("--overlays", r.overlays, "frames drawn as overlays")->capture_default_str();
+    run->add_flag("--raw", r.raw,
+                  "mosaic each frame with the config's Bayer pattern and send it as 10-bit raw "
+                  "sensor data through the camera front end");
 
     try {
         app.parse(argc, argv);

@@ -20,7 +20,9 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "helios/golden/camera.hpp"
 #include "helios/sw/link/packet.hpp"
 #include "helios/sw/system/compare.hpp"
 #include "helios/sw/system/firmware.hpp"
@@ -480,9 +482,20 @@ int run_run(const RunOptions& opt) {
                                  std::to_string(in->width) + "x" + std::to_string(in->height));
         }
         std::vector<FrameRecord> recs;
+        // --raw: what the MT9V022 would read out of the scene behind the config's colour filter,
+        // 10-bit words by bit replication (docs/camera.md section 8.4).
+        std::vector<uint16_t> raw;
+        if (opt.raw) {
+            cv::Mat rgb;
+            cv::cvtColor(in->bgr, rgb, cv::COLOR_BGR2RGB);
+            const cv::Mat words = golden::widen_raw(
+                golden::bayer_mosaic(rgb, cfg.settings.camera.pattern), sw::system::kSensorBits);
+            raw.assign(words.begin<uint16_t>(), words.end<uint16_t>());
+        }
         const auto f0 = std::chrono::steady_clock::now();
         for (sw::system::Firmware& fw : firmware)
-            recs.push_back(fw.step(in->rgb565, in->width, in->height));
+            recs.push_back(opt.raw ? fw.step_raw(raw, in->width, in->height)
+                                   : fw.step(in->rgb565, in->width, in->height));
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0)
                 .count() /
@@ -583,6 +596,7 @@ int run_run(const RunOptions& opt) {
     s["mode"] = sw::system::to_string(cfg.start_mode);
     s["backend"] = opt.backend;
     s["backends"] = names;
+    s["raw"] = opt.raw;                  // the frames went in as raw sensor data
     s["bit_exact"] = names.size() == 2;  // compared every frame and found no difference
     s["mismatches"] = 0;
     {
@@ -706,6 +720,8 @@ int run_run(const RunOptions& opt) {
         };
         j["color"] = {
             {"enable", st.color_enable}, {"red", box(st.colors[0])}, {"cyan", box(st.colors[1])}};
+        j["camera"] = {{"pattern", std::string(formats::camera::pattern_name(st.camera.pattern))},
+                       {"gains", {st.camera.gains.r, st.camera.gains.g, st.camera.gains.b}}};
         j["mode_switching"] = {{"enabled", cfg.switching.enabled},
                                {"acquire_frames", cfg.switching.acquire_frames},
                                {"lose_frames", cfg.switching.lose_frames}};

@@ -21,6 +21,7 @@ struct RunOptions {
     std::string calibration;   // OpenCV YAML, Brown-Conrady
     std::string config;        // JSON register settings (docs/run.md)
     int overlays = 5;          // frames drawn as overlays
+    bool raw = false;          // frames mosaiced and sent as raw sensor data (docs/run.md)
     bool progress = true;      // on a terminal only
 };
 

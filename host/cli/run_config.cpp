@@ -3,11 +3,13 @@
 #include "run_config.hpp"
 
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "helios/formats/camera.hpp"
 #include "helios/golden/harris.hpp"
 #include "run_input.hpp"
 
@@ -96,7 +98,8 @@ void apply_config_file(const std::filesystem::path& file, FirmwareConfig& cfg) {
             if (c == '\n') c = ' ';
         r.fail("", "not valid JSON (" + msg + ")");
     }
-    r.only(j, "", {"harris", "features", "pq", "tm", "color", "mode_switching", "target"});
+    r.only(j, "",
+           {"harris", "features", "pq", "tm", "color", "camera", "mode_switching", "target"});
     auto& s = cfg.settings;
     if (j.contains("harris")) {
         const json& h = j["harris"];
@@ -135,6 +138,27 @@ void apply_config_file(const std::filesystem::path& file, FirmwareConfig& cfg) {
         if (c.contains("red")) r.box(c["red"], "color.red", s.colors[0]);
         if (c.contains("cyan")) r.box(c["cyan"], "color.cyan", s.colors[1]);
     }
+    if (j.contains("camera")) {
+        const json& c = j["camera"];
+        r.only(c, "camera", {"pattern", "gains"});
+        if (c.contains("pattern")) {
+            const json& p = c["pattern"];
+            const auto code =
+                p.is_string() ? formats::camera::parse_pattern(p.get<std::string>()) : std::nullopt;
+            if (!code) r.fail("camera.pattern", "must be \"RGGB\", \"GRBG\", \"GBRG\" or \"BGGR\"");
+            s.camera.pattern = *code;
+        }
+        if (c.contains("gains")) {
+            const json& g = c["gains"];
+            const int max = formats::camera::kGainMax;
+            if (!g.is_array() || g.size() != 3 || !g[0].is_number_integer() ||
+                !g[1].is_number_integer() || !g[2].is_number_integer() || g[0] < 0 || g[1] < 0 ||
+                g[2] < 0 || g[0] > max || g[1] > max || g[2] > max)
+                r.fail("camera.gains", "must be [r, g, b], three U4.8 integers in 0.." +
+                                           std::to_string(max) + " (256 = 1.0)");
+            s.camera.gains = {g[0].get<uint16_t>(), g[1].get<uint16_t>(), g[2].get<uint16_t>()};
+        }
+    }
     if (j.contains("mode_switching")) {
         const json& m = j["mode_switching"];
         r.only(m, "mode_switching", {"enabled", "acquire_frames", "lose_frames"});
@@ -168,6 +192,9 @@ std::string default_config_json() {
         {"tm", {{"search_dx", s.search_dx}, {"search_dy", s.search_dy}}},
         {"color",
          {{"enable", s.color_enable}, {"red", box(s.colors[0])}, {"cyan", box(s.colors[1])}}},
+        {"camera",
+         {{"pattern", std::string(formats::camera::pattern_name(s.camera.pattern))},
+          {"gains", {s.camera.gains.r, s.camera.gains.g, s.camera.gains.b}}}},
         {"mode_switching",
          {{"enabled", c.switching.enabled},
           {"acquire_frames", c.switching.acquire_frames},

@@ -360,6 +360,60 @@ TEST_F(HeliosRun, TwoGoldenBackEndsInLockstepAreBitExact) {
     EXPECT_NE(r.out.find("bit-exact"), std::string::npos);
 }
 
+// --raw: the hover scenario's frames mosaiced (RGGB) and sent as 10-bit sensor data through the
+// camera front end. Demosaicing smooths the image (docs/camera.md section 8.4: about 3 gray
+// levels on average), so Harris finds fewer features, but the accumulated motion agrees with the
+// RGB run's. Bounds are the measured differences (0.0028 deg, 8.3e-5, 0.061 / 0.089 px) with a
+// margin of about 2x; the raw run's per-frame centre error (0.0092 px) stays below the RGB run's
+// (0.0177 px) plus a margin.
+TEST_F(HeliosRun, RawSensorFramesGiveTheRgbRunsEstimates) {
+    const fs::path rgb_out = tmp() / "rgb", raw_out = tmp() / "raw";
+    Result r = helios({"--scenario", "hover", "--frames", "30", "--out", rgb_out.string()});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    r = helios({"--scenario", "hover", "--frames", "30", "--raw", "--out", raw_out.string()});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const json a = summary(rgb_out), b = summary(raw_out);
+    EXPECT_EQ(a["raw"], false);
+    EXPECT_EQ(b["raw"], true);
+    EXPECT_EQ(b["settings"]["camera"]["pattern"], "RGGB");
+    EXPECT_EQ(b["error"]["per_frame"]["frames_without_estimate"], 0);
+    const json& x = a["accumulated"];
+    const json& y = b["accumulated"];
+    EXPECT_NEAR(y["rotation_deg"].get<double>(), x["rotation_deg"].get<double>(), 0.006);
+    EXPECT_NEAR(y["scale"].get<double>(), x["scale"].get<double>(), 2e-4);
+    EXPECT_NEAR(y["tx"].get<double>(), x["tx"].get<double>(), 0.15);
+    EXPECT_NEAR(y["ty"].get<double>(), x["ty"].get<double>(), 0.2);
+    EXPECT_LT(b["error"]["per_frame"]["centre_px"]["max"].get<double>(), 0.03);
+    EXPECT_LT(b["per_frame"]["features"]["mean"].get<double>(),
+              a["per_frame"]["features"]["mean"].get<double>())
+        << "demosaicing smooths the image";
+}
+
+// The camera section of the config file: the pattern the frames are mosaiced with and the gains;
+// a pattern or gain the hardware cannot take is bad input.
+TEST_F(HeliosRun, CameraSettingsFromTheConfigFile) {
+    write_dir(tmp() / "in", drifting_frames(3));
+    {
+        std::ofstream(tmp() / "cam.json")
+            << R"({"camera": {"pattern": "BGGR", "gains": [300, 256, 280]}})";
+        std::ofstream(tmp() / "bad_pattern.json") << R"({"camera": {"pattern": "RGBG"}})";
+        std::ofstream(tmp() / "bad_gain.json") << R"({"camera": {"gains": [256, 4096, 256]}})";
+    }
+    const fs::path out = tmp() / "cam";
+    const Result r = helios({(tmp() / "in").string(), "--raw", "--config",
+                             (tmp() / "cam.json").string(), "--out", out.string()});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const json s = summary(out);
+    EXPECT_EQ(s["settings"]["camera"]["pattern"], "BGGR");
+    EXPECT_EQ(s["settings"]["camera"]["gains"], (json{300, 256, 280}));
+    EXPECT_EQ(s["frames"], 3);
+    expect_bad(
+        {(tmp() / "in").string(), "--raw", "--config", (tmp() / "bad_pattern.json").string()},
+        "camera.pattern");
+    expect_bad({(tmp() / "in").string(), "--raw", "--config", (tmp() / "bad_gain.json").string()},
+               "camera.gains");
+}
+
 // The convention of frames.csv: a photograph warped by a similarity A that maps frame 1's
 // pixels onto frame 0's, A = [s cos t, -s sin t, tx; s sin t, s cos t, ty] with (x, y) from the
 // top-left pixel, x right, y down; row 1 must read t (degrees), s, tx, ty.

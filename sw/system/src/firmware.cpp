@@ -28,6 +28,15 @@ Firmware::Firmware(Device& device, FirmwareConfig config)
 }
 
 FrameRecord Firmware::step(std::span<const uint16_t> rgb565, int width, int height) {
+    return step_frame(rgb565, width, height, false);
+}
+
+FrameRecord Firmware::step_raw(std::span<const uint16_t> raw, int width, int height) {
+    return step_frame(raw, width, height, true);
+}
+
+FrameRecord Firmware::step_frame(std::span<const uint16_t> pixels, int width, int height,
+                                 bool raw) {
     Settings s = cfg_.settings;
     s.width = width;
     s.height = height;
@@ -45,7 +54,7 @@ FrameRecord Firmware::step(std::span<const uint16_t> rgb565, int width, int heig
     FrameRecord rec;
     rec.frame = frame_;
     rec.settings = s;
-    rec.hw = device_.process(rgb565);
+    rec.hw = raw ? device_.process_raw(pixels) : device_.process(pixels);
     run_hover(rec.hw, rec);
     run_track(rec.hw, rec);
     decide_mode(rec);

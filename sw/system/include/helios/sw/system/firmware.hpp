@@ -55,12 +55,16 @@ public:
     // frame, runs the estimators on what it delivered, decides the mode, and sends the
     // setpoint packet over the link. Throws what the device throws for a frame it refuses.
     FrameRecord step(std::span<const uint16_t> rgb565, int width, int height);
+    // The same for a raw sensor frame (Device::process_raw: kSensorBits-bit words behind the
+    // colour filter of config().settings.camera).
+    FrameRecord step_raw(std::span<const uint16_t> raw, int width, int height);
 
     Mode mode() const { return mode_; }
     uint64_t frames() const { return frame_; }
     const FirmwareConfig& config() const { return cfg_; }
 
 private:
+    FrameRecord step_frame(std::span<const uint16_t> pixels, int width, int height, bool raw);
     void run_hover(const HardwareFrame& hw, FrameRecord& rec);
     void run_track(const HardwareFrame& hw, FrameRecord& rec);
     void decide_mode(FrameRecord& rec);
