@@ -11,7 +11,9 @@
 // announced by LIST_READY and STREAKS_READY. Every core is switched per frame: the enables and
 // the mode are sampled with a camera frame's first pixel, and the decision for the feature
 // consumers travels with the frame through a small queue, so the matcher never gets an image
-// without its features or features without their image.
+// without its features or features without their image. With CAMERA = 1 the frames may come
+// from the MT9V022's bus instead, through the camera front end (docs/camera.md section 10),
+// as CAM_CONTROL.SOURCE selects.
 module helios_top #(
   parameter integer MAX_W              = 640, // largest frame, 8..1024 x 8..480 (the pair banks
   parameter integer MAX_H              = 480, //   live above the image ring's 512 rows)

@@ -162,24 +162,30 @@ void RtlDevice::configure(const Settings& s) {
     d.written = s;
 }
 
-HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
+RtlDevice::FrameStart RtlDevice::begin_frame(size_t pixels, bool sensor, const char* what) {
     Impl& d = *impl_;
     if (!d.written) configure(Settings{});
     const Settings& s = *d.written;
-    if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height))
-        throw std::invalid_argument("rtl device: frame of " + std::to_string(rgb565.size()) +
-                                    " pixels for a " + std::to_string(s.width) + "x" +
-                                    std::to_string(s.height) + " setting");
-    if (d.sensor_source) {
-        d.write(hr::kCamControl, camera_control(false, s.camera.pattern));
-        d.sensor_source = false;
+    if (pixels != static_cast<size_t>(s.width) * static_cast<size_t>(s.height))
+        throw std::invalid_argument("rtl device: " + std::string(what) + " of " +
+                                    std::to_string(pixels) + " pixels for a " +
+                                    std::to_string(s.width) + "x" + std::to_string(s.height) +
+                                    " setting");
+    if (d.sensor_source != sensor) {
+        d.write(hr::kCamControl, camera_control(sensor, s.camera.pattern));
+        d.sensor_source = sensor;
     }
-    const uint64_t k = d.frames++;
-    const uint64_t hk = d.hw_frames++;
+    const FrameStart f{d.frames++, d.hw_frames++};
     d.sizes = {d.sizes[1], {s.width, s.height}};
-    if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
+    if (!d.opt.trace_path.empty() && f.k == d.opt.trace_first)
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
+    return f;
+}
 
+HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
+    Impl& d = *impl_;
+    const auto [k, hk] = begin_frame(rgb565.size(), false, "frame");
+    const Settings& s = *d.written;
     std::vector<RtlEvent> events;
     const size_t starts_before = d.camera.user_cycles().size();
     d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
@@ -192,21 +198,8 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
 
 HardwareFrame RtlDevice::process_raw(std::span<const uint16_t> raw) {
     Impl& d = *impl_;
-    if (!d.written) configure(Settings{});
+    const auto [k, hk] = begin_frame(raw.size(), true, "raw frame");
     const Settings& s = *d.written;
-    if (raw.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height))
-        throw std::invalid_argument("rtl device: raw frame of " + std::to_string(raw.size()) +
-                                    " pixels for a " + std::to_string(s.width) + "x" +
-                                    std::to_string(s.height) + " setting");
-    if (!d.sensor_source) {
-        d.write(hr::kCamControl, camera_control(true, s.camera.pattern));
-        d.sensor_source = true;
-    }
-    const uint64_t k = d.frames++;
-    const uint64_t hk = d.hw_frames++;
-    d.sizes = {d.sizes[1], {s.width, s.height}};
-    if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
-        d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
 
     if (d.sensor_needs_blanking) {
         d.sensor.push(blanking_samples(2));
@@ -225,13 +218,14 @@ HardwareFrame RtlDevice::process_raw(std::span<const uint16_t> raw) {
 
     std::vector<RtlEvent> events;
     HardwareFrame out = collect(k, hk, events);
-    out.status.camera_err = d.read(hr::kErrCam);
     const std::vector<uint64_t>& at = d.sensor.driven_cycles();
     if (at.size() <= base + last_pixel)
         throw std::runtime_error("rtl device: raw frame " + std::to_string(k) +
                                  " finished before the sensor sent its last pixel");
     finish_stats(k, at[base], at[base + last_pixel], std::move(events));
     out.cycles = stats_.cycles;
+    // After the frame's cycles are taken, so that they count the same reads as an RGB frame's.
+    out.status.camera_err = d.read(hr::kErrCam);
     return out;
 }
 

@@ -19,50 +19,25 @@
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/random.hpp"
 #include "helios/tb/system/rtl_device.hpp"
+#include "lockstep.hpp"
 
 namespace hs = helios::sw::system;
 namespace hr = helios::formats::regs;
+using helios::tb::system::expect_same;
 using helios::tb::system::RtlDevice;
 using helios::tb::system::RtlDeviceOptions;
 
 namespace {
 
-// A color photograph moved by (dx, dy) whole pixels, with the thesis's red and cyan dots drawn
-// on it, as RGB565 (raster order).
+// The scene as the camera's RGB565 words (raster order).
 std::vector<uint16_t> scene(const cv::Mat& bgr, int dx, int dy, cv::Size size) {
-    cv::Mat m(size, CV_8UC3);
-    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
-    cv::warpAffine(bgr, m, shift, size, cv::INTER_NEAREST, cv::BORDER_REFLECT);
-    cv::circle(m, {size.width / 3 + dx, size.height / 2 + dy}, 6, {0, 0, 230}, cv::FILLED);
-    cv::circle(m, {2 * size.width / 3 + dx, size.height / 2}, 5, {230, 230, 0}, cv::FILLED);
-    cv::Mat rgb;
-    cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
-    return helios::golden::rgb888_to_rgb565(rgb);
+    return helios::golden::rgb888_to_rgb565(helios::tb::system::scene_rgb(bgr, dx, dy, size));
 }
 
 cv::Mat photograph() {
     const cv::Mat m = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png");
     if (m.empty()) throw std::runtime_error("cannot read fruits_160x120.png");
     return m;
-}
-
-// Every result of one frame, the golden back end's first.
-void expect_same(const hs::HardwareFrame& g, const hs::HardwareFrame& r, uint64_t frame) {
-    SCOPED_TRACE("frame " + std::to_string(frame));
-    EXPECT_EQ(r.index, g.index);
-    EXPECT_EQ(r.features, g.features);
-    ASSERT_EQ(r.pairs.has_value(), g.pairs.has_value());
-    if (g.pairs) {
-        EXPECT_EQ(r.pairs->dropped, g.pairs->dropped);
-        ASSERT_EQ(r.pairs->pairs.size(), g.pairs->pairs.size());
-        for (size_t i = 0; i < g.pairs->pairs.size(); ++i)
-            EXPECT_EQ(r.pairs->pairs[i], g.pairs->pairs[i]) << "pair " << i;
-    }
-    ASSERT_EQ(r.list.has_value(), g.list.has_value());
-    if (g.list) EXPECT_EQ(*r.list, *g.list);
-    ASSERT_EQ(r.streaks.has_value(), g.streaks.has_value());
-    if (g.streaks) EXPECT_EQ(*r.streaks, *g.streaks);
-    EXPECT_EQ(r.status, g.status);
 }
 
 // Settings that change from frame to frame, the way firmware would write them: thresholds,

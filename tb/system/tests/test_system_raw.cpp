@@ -17,45 +17,23 @@
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/random.hpp"
 #include "helios/tb/system/rtl_device.hpp"
+#include "lockstep.hpp"
 
 namespace hs = helios::sw::system;
 namespace hr = helios::formats::regs;
 namespace hc = helios::formats::camera;
+using helios::tb::system::expect_same;
 using helios::tb::system::RtlDevice;
 using helios::tb::system::RtlDeviceOptions;
+using helios::tb::system::scene_rgb;
 
 namespace {
-
-// The photograph moved by (dx, dy) with a red and a cyan dot on it, in R, G, B order.
-cv::Mat scene_rgb(const cv::Mat& bgr, int dx, int dy, cv::Size size) {
-    cv::Mat m(size, CV_8UC3);
-    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
-    cv::warpAffine(bgr, m, shift, size, cv::INTER_NEAREST, cv::BORDER_REFLECT);
-    cv::circle(m, {size.width / 3 + dx, size.height / 2 + dy}, 6, {0, 0, 230}, cv::FILLED);
-    cv::circle(m, {2 * size.width / 3 + dx, size.height / 2}, 5, {230, 230, 0}, cv::FILLED);
-    cv::Mat rgb;
-    cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
-    return rgb;
-}
 
 // What the sensor reads out behind the filter p: the 10-bit words of the mosaiced image.
 std::vector<uint16_t> sensor_words(const cv::Mat& rgb, hc::BayerPattern p) {
     const cv::Mat raw =
         helios::golden::widen_raw(helios::golden::bayer_mosaic(rgb, p), hs::kSensorBits);
     return std::vector<uint16_t>(raw.begin<uint16_t>(), raw.end<uint16_t>());
-}
-
-void expect_same(const hs::HardwareFrame& g, const hs::HardwareFrame& r, uint64_t frame) {
-    SCOPED_TRACE("frame " + std::to_string(frame));
-    EXPECT_EQ(r.index, g.index);
-    EXPECT_EQ(r.features, g.features);
-    ASSERT_EQ(r.pairs.has_value(), g.pairs.has_value());
-    if (g.pairs) EXPECT_EQ(*r.pairs, *g.pairs);
-    ASSERT_EQ(r.list.has_value(), g.list.has_value());
-    if (g.list) EXPECT_EQ(*r.list, *g.list);
-    ASSERT_EQ(r.streaks.has_value(), g.streaks.has_value());
-    if (g.streaks) EXPECT_EQ(*r.streaks, *g.streaks);
-    EXPECT_EQ(r.status, g.status);
 }
 
 // Raw frames in every Bayer pattern, with the gains and the pattern changing between frames and

@@ -81,6 +81,13 @@ public:
 
 private:
     struct Impl;
+    struct FrameStart {
+        uint64_t k;   // process() calls before this one
+        uint64_t hk;  // frames since the hardware's last (soft) reset
+    };
+    // The frame's size checked, the camera source switched to the sensor or the RGB565 stream,
+    // the frame counted and the trace opened if it starts here.
+    FrameStart begin_frame(size_t pixels, bool sensor, const char* what);
     // What process() and process_raw() share once the frame is on its way: the interrupts
     // handled until every result of the frame is in, and the status read.
     sw::system::HardwareFrame collect(uint64_t k, uint64_t hk, std::vector<RtlEvent>& events);
