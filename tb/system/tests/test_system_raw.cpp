@@ -110,8 +110,8 @@ TEST(SystemRaw, FrameCycles) {
     // and the cores' flush (frame 0), and frame 1 adds the matching of frame 0's features.
     EXPECT_EQ(camera[0], 114'211u);
     EXPECT_EQ(camera[1], camera[0]) << "every frame the same on the bus";
-    EXPECT_EQ(total[0], 115'388u);
-    EXPECT_EQ(total[1], 116'545u);
+    EXPECT_EQ(total[0], 115'385u);
+    EXPECT_EQ(total[1], 116'542u);
 }
 
 }  // namespace
