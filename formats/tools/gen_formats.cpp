@@ -158,6 +158,7 @@ std::string regs_vh() {
     os << "localparam integer REG_COLOR_BASE = " << hr::kColorBase << ";\n";
     os << "localparam integer REG_COLOR_STRIDE = " << hr::kColorStride << ";\n";
     os << "localparam integer REG_MAX_COLORS = " << hr::kMaxColors << ";\n";
+    os << "localparam integer REG_IRQ_CAUSES = " << hr::kIrqCauses << ";\n";
     os << "localparam integer REG_MODE_HOVER = " << hr::kModeHover << ";\n";
     os << "localparam integer REG_MODE_TARGET = " << hr::kModeTarget << ";\n";
     os << "localparam integer REG_MODE_BOTH = " << hr::kModeBoth << ";\n";
@@ -186,6 +187,9 @@ std::string regs_vh() {
     os << "localparam integer SRAM_PAIR_BANK_WORDS = " << hs::kPairBankWords << ";\n";
     os << "localparam integer SRAM_PAIR_WORDS = " << hs::kPairWords << ";\n";
     os << "localparam integer SRAM_PAIRS_PER_BANK = " << hs::kPairsPerBank << ";\n";
+    os << "localparam integer SRAM_MASK_BANK0 = " << hs::kMaskBank0 << ";\n";
+    os << "localparam integer SRAM_MASK_BANK_WORDS = " << hs::kMaskBankWords << ";\n";
+    os << "localparam integer SRAM_ROW_WORDS = " << hs::kRowWords << ";\n";
     return os.str();
 }
 

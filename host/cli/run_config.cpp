@@ -130,8 +130,9 @@ void apply_config_file(const std::filesystem::path& file, FirmwareConfig& cfg) {
     }
     if (j.contains("color")) {
         const json& c = j["color"];
-        r.only(c, "color", {"enable", "red", "cyan"});
+        r.only(c, "color", {"enable", "mask", "red", "cyan"});
         s.color_enable = r.boolean(c, "color", "enable", s.color_enable);
+        s.color_mask = r.boolean(c, "color", "mask", s.color_mask);
         if (c.contains("red")) r.box(c["red"], "color.red", s.colors[0]);
         if (c.contains("cyan")) r.box(c["cyan"], "color.cyan", s.colors[1]);
     }
@@ -167,7 +168,10 @@ std::string default_config_json() {
         {"pq", {{"min_dist", s.pq_min_dist}}},
         {"tm", {{"search_dx", s.search_dx}, {"search_dy", s.search_dy}}},
         {"color",
-         {{"enable", s.color_enable}, {"red", box(s.colors[0])}, {"cyan", box(s.colors[1])}}},
+         {{"enable", s.color_enable},
+          {"mask", s.color_mask},
+          {"red", box(s.colors[0])},
+          {"cyan", box(s.colors[1])}}},
         {"mode_switching",
          {{"enabled", c.switching.enabled},
           {"acquire_frames", c.switching.acquire_frames},

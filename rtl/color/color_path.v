@@ -27,6 +27,13 @@ module color_path #(
   output wire                        m_axis_tlast,
   output wire                        m_axis_tuser,
 
+  // The thresholds' labels as the streak finder takes them (it never stalls them): a tap for
+  // the system's color-mask writer. One pixel per cycle of label_valid_o.
+  output wire [COLORS-1:0]           label_o,
+  output wire                        label_valid_o,
+  output wire                        label_last_o,
+  output wire                        label_user_o,
+
   // Threshold settings (hsv_threshold), color c in bits [8c+7:8c]; sampled per frame.
   input  wire [COLORS-1:0]           color_en_i,
   input  wire [8*COLORS-1:0]         h_lo_i,
@@ -122,6 +129,11 @@ module color_path #(
     .overflow_o      (overflow_o),
     .overflow_count_o(overflow_count_o)
   );
+
+  assign label_o       = lbl_tdata;
+  assign label_valid_o = lbl_tvalid && lbl_tready;
+  assign label_last_o  = lbl_tlast;
+  assign label_user_o  = lbl_tuser;
 
 endmodule
 

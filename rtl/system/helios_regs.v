@@ -43,6 +43,7 @@ module helios_regs #(
   output wire                tm_en_o,
   output wire                pq_en_o,
   output wire                color_en_o,
+  output wire                mask_en_o,
   output wire [1:0]          mode_o,
   output wire                soft_reset_o,     // one-cycle pulse
   output wire [10:0]         width_o,
@@ -66,7 +67,7 @@ module helios_regs #(
   output wire                irq_o,
 
   // Events and status.
-  input  wire [5:0]          irq_set_i,        // IRQ_STATUS bits, one-cycle pulses
+  input  wire [REG_IRQ_CAUSES-1:0] irq_set_i,        // IRQ_STATUS bits, one-cycle pulses
   input  wire                cam_active_i,
   input  wire                uart_busy_i,
   input  wire [18:0]         harris_features_i,
@@ -75,6 +76,7 @@ module helios_regs #(
   input  wire [19:0]         pairs_addr_i,
   input  wire [18:0]         pairs_lost_i,
   input  wire [31:0]         pairs_frame_i,
+  input  wire [19:0]         mask_addr_i,
   input  wire [4:0]          err_harris_i,
   input  wire [5:0]          err_tm_i,
   input  wire [4:0]          err_streak_i,
@@ -88,6 +90,7 @@ module helios_regs #(
   input  wire [23:0]         streak_dropped_i,
   input  wire                cnt_cam_stall_i,
   input  wire                cnt_list_lost_i,
+  input  wire                cnt_mask_dropped_i,
 
   // FIFOs read through the bus.
   input  wire [31:0]         list_data_i,
@@ -109,6 +112,8 @@ module helios_regs #(
 );
 
   `include "helios_regs.vh"
+
+  localparam integer IRQ_W = REG_IRQ_CAUSES;
 
   generate
     if (COLORS < 1 || COLORS > REG_MAX_COLORS) begin : gen_bad_colors
@@ -215,13 +220,15 @@ module helios_regs #(
                                    (32'd1 << REG_CONTROL_TM_EN_LSB) |
                                    (32'd1 << REG_CONTROL_PQ_EN_LSB) |
                                    (32'd1 << REG_CONTROL_COLOR_EN_LSB) |
+                                   (32'd1 << REG_CONTROL_MASK_EN_LSB) |
                                    (32'd3 << REG_CONTROL_MODE_LSB);
   localparam [31:0] CONTROL_RST  = ({31'd0, REG_CONTROL_HARRIS_EN_RST} << REG_CONTROL_HARRIS_EN_LSB) |
                                    ({31'd0, REG_CONTROL_TM_EN_RST} << REG_CONTROL_TM_EN_LSB) |
                                    ({31'd0, REG_CONTROL_PQ_EN_RST} << REG_CONTROL_PQ_EN_LSB) |
                                    ({31'd0, REG_CONTROL_COLOR_EN_RST} << REG_CONTROL_COLOR_EN_LSB) |
+                                   ({31'd0, REG_CONTROL_MASK_EN_RST} << REG_CONTROL_MASK_EN_LSB) |
                                    ({30'd0, REG_CONTROL_MODE_RST} << REG_CONTROL_MODE_LSB);
-  localparam [31:0] IRQ_MASK     = 32'h3F;
+  localparam [31:0] IRQ_MASK     = (32'd1 << IRQ_W) - 32'd1;
   localparam [31:0] COL_H_MASK   = 32'h8000FFFF;
   localparam [31:0] COL_LH_MASK  = 32'h0000FFFF;
   localparam [31:0] COL_H_RST    = ({24'd0, REG_COLOR_H_H_HI_RST} << REG_COLOR_H_H_HI_LSB) |
@@ -339,7 +346,7 @@ module helios_regs #(
   end
 
   // ---- Interrupts ---------------------------------------------------------------------------
-  reg  [5:0] irq_q, irq_d;
+  reg  [IRQ_W-1:0] irq_q, irq_d;
   // An error register that goes from clear to set raises ERROR (its bits are sticky).
   reg  [3:0] err_seen_q;
   wire [3:0] err_now  = {|err_pq_i, |err_streak_i, |err_tm_i, |err_harris_i};
@@ -347,14 +354,14 @@ module helios_regs #(
 
   always @(*) begin
     irq_d = irq_q;
-    if (wr && (wr_addr == REG_IRQ_STATUS[11:0]) && strb0) irq_d = irq_q & ~wr_data[5:0];
+    if (wr && (wr_addr == REG_IRQ_STATUS[11:0]) && strb0) irq_d = irq_q & ~wr_data[IRQ_W-1:0];
     irq_d = irq_d | irq_set_i;
     irq_d[REG_IRQ_STATUS_ERROR_LSB] = irq_d[REG_IRQ_STATUS_ERROR_LSB] | err_rise;
   end
 
   always @(posedge clk) begin
     if (rst) begin
-      irq_q      <= 6'd0;
+      irq_q      <= {IRQ_W{1'b0}};
       err_seen_q <= 4'd0;
     end else begin
       irq_q      <= irq_d;
@@ -364,7 +371,7 @@ module helios_regs #(
 
   // ---- Counters -----------------------------------------------------------------------------
   reg [31:0] cnt_frames_q, cnt_features_q, cnt_pairs_q, cnt_tm_dropped_q, cnt_streaks_q;
-  reg [31:0] cnt_cam_stall_q, cnt_list_lost_q;
+  reg [31:0] cnt_cam_stall_q, cnt_list_lost_q, cnt_mask_dropped_q;
 
   function [31:0] sat_add(input [31:0] a, input [31:0] b);
     reg [32:0] s;
@@ -383,6 +390,7 @@ module helios_regs #(
       cnt_streaks_q    <= 32'd0;
       cnt_cam_stall_q  <= 32'd0;
       cnt_list_lost_q  <= 32'd0;
+      cnt_mask_dropped_q <= 32'd0;
     end else begin
       cnt_frames_q     <= sat_add(cnt_frames_q, {31'd0, cnt_frame_i});
       cnt_features_q   <= sat_add(cnt_features_q, {13'd0, cnt_features_i});
@@ -391,6 +399,7 @@ module helios_regs #(
       cnt_streaks_q    <= sat_add(cnt_streaks_q, {31'd0, cnt_streak_i});
       cnt_cam_stall_q  <= sat_add(cnt_cam_stall_q, {31'd0, cnt_cam_stall_i});
       cnt_list_lost_q  <= sat_add(cnt_list_lost_q, {31'd0, cnt_list_lost_i});
+      cnt_mask_dropped_q <= sat_add(cnt_mask_dropped_q, {31'd0, cnt_mask_dropped_i});
     end
   end
 
@@ -433,7 +442,7 @@ module helios_regs #(
                                         ({31'd0, cam_active_i} << REG_STATUS_CAM_ACTIVE_LSB);
         REG_FRAME_WIDTH:      rd_data = width_q;
         REG_FRAME_HEIGHT:     rd_data = height_q;
-        REG_IRQ_STATUS:       rd_data = {26'd0, irq_q};
+        REG_IRQ_STATUS:       rd_data = {{(32 - IRQ_W){1'b0}}, irq_q};
         REG_IRQ_ENABLE:       rd_data = irq_en_q;
         REG_HARRIS_THRESHOLD: rd_data = thr_q;
         REG_HARRIS_NMS:       rd_data = nms_q;
@@ -448,6 +457,7 @@ module helios_regs #(
         REG_PAIRS_ADDR:       rd_data = {12'd0, pairs_addr_i};
         REG_PAIRS_LOST:       rd_data = {13'd0, pairs_lost_i};
         REG_PAIRS_FRAME:      rd_data = pairs_frame_i;
+        REG_MASK_ADDR:        rd_data = {12'd0, mask_addr_i};
         REG_ERR_HARRIS:       rd_data = {27'd0, err_harris_i};
         REG_ERR_TM:           rd_data = {26'd0, err_tm_i};
         REG_ERR_STREAK:       rd_data = {27'd0, err_streak_i};
@@ -463,6 +473,7 @@ module helios_regs #(
         REG_CNT_CAM_STALL:    rd_data = cnt_cam_stall_q;
         REG_CNT_CLEAR:        rd_data = 32'd0;
         REG_CNT_LIST_LOST:    rd_data = cnt_list_lost_q;
+        REG_CNT_MASK_DROPPED: rd_data = cnt_mask_dropped_q;
         REG_LIST_DATA: begin
           rd_data  = list_data_i;
           rd_err   = (list_level_i == 8'd0);
@@ -501,12 +512,12 @@ module helios_regs #(
         REG_FRAME_HEIGHT, REG_IRQ_STATUS, REG_IRQ_ENABLE, REG_HARRIS_THRESHOLD, REG_HARRIS_NMS,
         REG_HARRIS_FEATURES, REG_PQ_MIN_DIST, REG_TM_SEARCH_DX, REG_TM_SEARCH_DY,
         REG_PAIRS_COUNT, REG_PAIRS_DROPPED, REG_PAIRS_ADDR, REG_PAIRS_LOST, REG_PAIRS_FRAME,
-        REG_TM_PRED_A, REG_TM_PRED_B,
+        REG_TM_PRED_A, REG_TM_PRED_B, REG_MASK_ADDR,
         REG_ERR_HARRIS,
         REG_ERR_TM, REG_ERR_STREAK, REG_ERR_PQ, REG_ERR_CLEAR, REG_CNT_FRAMES,
         REG_CNT_FEATURES, REG_CNT_PAIRS, REG_CNT_TM_DROPPED, REG_CNT_TM_OVERFLOW,
         REG_CNT_STREAKS, REG_CNT_STREAK_DROPPED, REG_CNT_CAM_STALL, REG_CNT_CLEAR,
-        REG_CNT_LIST_LOST, REG_LIST_DATA, REG_LIST_LEVEL, REG_STREAK_DATA, REG_STREAK_END,
+        REG_CNT_LIST_LOST, REG_CNT_MASK_DROPPED, REG_LIST_DATA, REG_LIST_LEVEL, REG_STREAK_DATA, REG_STREAK_END,
         REG_STREAK_END_WORDS, REG_STREAK_LEVEL, REG_UART_TX, REG_UART_STATUS,
         REG_UART_DIV: wr_err = 1'b0;
         default:      wr_err = 1'b1;
@@ -532,6 +543,7 @@ module helios_regs #(
   assign tm_en_o            = control_q[REG_CONTROL_TM_EN_LSB];
   assign pq_en_o            = control_q[REG_CONTROL_PQ_EN_LSB];
   assign color_en_o         = control_q[REG_CONTROL_COLOR_EN_LSB];
+  assign mask_en_o          = control_q[REG_CONTROL_MASK_EN_LSB];
   assign mode_o             = control_q[REG_CONTROL_MODE_LSB +: 2];
   assign soft_reset_o       = soft_reset_q;
   assign width_o            = width_q[10:0];
@@ -545,15 +557,15 @@ module helios_regs #(
   assign pred_b_o           = pb_q[15:0];
   assign err_clear_o        = err_clear_q;
   assign uart_div_o         = div_q[15:0];
-  assign irq_o              = |(irq_q & irq_en_q[5:0]);
+  assign irq_o              = |(irq_q & irq_en_q[IRQ_W-1:0]);
   assign list_pop_o         = list_pop;
   assign streak_pop_o       = streak_pop;
   assign streak_end_pop_o   = end_pop;
   assign uart_data_o        = uart_data_q;
   assign uart_push_o        = uart_push_q;
 
-  wire unused_regs = ^{control_q[31:10], control_q[7:4], width_q[31:11], height_q[31:10],
-                       irq_en_q[31:6], thr_q[31:13], nms_q[31:1], dist_q[31:11], dx_q[31:11],
+  wire unused_regs = ^{control_q[31:10], control_q[7:5], width_q[31:11], height_q[31:10],
+                       irq_en_q[31:IRQ_W], thr_q[31:13], nms_q[31:1], dist_q[31:11], dx_q[31:11],
                        dy_q[31:10], pa_q[31:16], pb_q[31:16], div_q[31:16], wr_cofs[1:0], rd_cofs[1:0], wr_cofs[11:7],
                        rd_cofs[11:7]};
 

@@ -8,6 +8,7 @@ localparam integer REG_ADDR_W = 12;
 localparam integer REG_COLOR_BASE = 128;
 localparam integer REG_COLOR_STRIDE = 16;
 localparam integer REG_MAX_COLORS = 8;
+localparam integer REG_IRQ_CAUSES = 7;
 localparam integer REG_MODE_HOVER = 0;
 localparam integer REG_MODE_TARGET = 1;
 localparam integer REG_MODE_BOTH = 2;
@@ -25,7 +26,7 @@ localparam integer REG_VERSION_PATCH_W = 16;
 localparam [15:0] REG_VERSION_PATCH_RST = 16'd0;
 localparam integer REG_VERSION_MINOR_LSB = 16;
 localparam integer REG_VERSION_MINOR_W = 8;
-localparam [7:0] REG_VERSION_MINOR_RST = 8'd0;
+localparam [7:0] REG_VERSION_MINOR_RST = 8'd1;
 localparam integer REG_VERSION_MAJOR_LSB = 24;
 localparam integer REG_VERSION_MAJOR_W = 8;
 localparam [7:0] REG_VERSION_MAJOR_RST = 8'd1;
@@ -62,6 +63,9 @@ localparam [0:0] REG_CONTROL_PQ_EN_RST = 1'd0;
 localparam integer REG_CONTROL_COLOR_EN_LSB = 3;
 localparam integer REG_CONTROL_COLOR_EN_W = 1;
 localparam [0:0] REG_CONTROL_COLOR_EN_RST = 1'd1;
+localparam integer REG_CONTROL_MASK_EN_LSB = 4;
+localparam integer REG_CONTROL_MASK_EN_W = 1;
+localparam [0:0] REG_CONTROL_MASK_EN_RST = 1'd0;
 localparam integer REG_CONTROL_MODE_LSB = 8;
 localparam integer REG_CONTROL_MODE_W = 2;
 localparam [1:0] REG_CONTROL_MODE_RST = 2'd2;
@@ -108,6 +112,9 @@ localparam [0:0] REG_IRQ_STATUS_STREAKS_READY_RST = 1'd0;
 localparam integer REG_IRQ_STATUS_ERROR_LSB = 5;
 localparam integer REG_IRQ_STATUS_ERROR_W = 1;
 localparam [0:0] REG_IRQ_STATUS_ERROR_RST = 1'd0;
+localparam integer REG_IRQ_STATUS_MASK_READY_LSB = 6;
+localparam integer REG_IRQ_STATUS_MASK_READY_W = 1;
+localparam [0:0] REG_IRQ_STATUS_MASK_READY_RST = 1'd0;
 
 // IRQ_ENABLE (RW): irq_o is the OR of IRQ_STATUS AND IRQ_ENABLE
 localparam integer REG_IRQ_ENABLE = 'h24;
@@ -129,6 +136,9 @@ localparam [0:0] REG_IRQ_ENABLE_STREAKS_READY_RST = 1'd0;
 localparam integer REG_IRQ_ENABLE_ERROR_LSB = 5;
 localparam integer REG_IRQ_ENABLE_ERROR_W = 1;
 localparam [0:0] REG_IRQ_ENABLE_ERROR_RST = 1'd0;
+localparam integer REG_IRQ_ENABLE_MASK_READY_LSB = 6;
+localparam integer REG_IRQ_ENABLE_MASK_READY_W = 1;
+localparam [0:0] REG_IRQ_ENABLE_MASK_READY_RST = 1'd0;
 
 // HARRIS_THRESHOLD (RW): Harris threshold_i
 localparam integer REG_HARRIS_THRESHOLD = 'h30;
@@ -207,6 +217,12 @@ localparam integer REG_TM_PRED_B = 'h70;
 localparam integer REG_TM_PRED_B_B_LSB = 0;
 localparam integer REG_TM_PRED_B_B_W = 16;
 localparam [15:0] REG_TM_PRED_B_B_RST = 16'd0;
+
+// MASK_ADDR (RO): last color mask
+localparam integer REG_MASK_ADDR = 'h74;
+localparam integer REG_MASK_ADDR_ADDR_LSB = 0;
+localparam integer REG_MASK_ADDR_ADDR_W = 20;
+localparam [19:0] REG_MASK_ADDR_ADDR_RST = 20'd0;
 
 // COLOR0_H (RW): color box: hue and enable
 localparam integer REG_COLOR_H = 'h80;
@@ -340,6 +356,12 @@ localparam integer REG_CNT_LIST_LOST_COUNT_LSB = 0;
 localparam integer REG_CNT_LIST_LOST_COUNT_W = 32;
 localparam [31:0] REG_CNT_LIST_LOST_COUNT_RST = 32'd0;
 
+// CNT_MASK_DROPPED (RO): color-mask words lost
+localparam integer REG_CNT_MASK_DROPPED = 'h148;
+localparam integer REG_CNT_MASK_DROPPED_COUNT_LSB = 0;
+localparam integer REG_CNT_MASK_DROPPED_COUNT_W = 32;
+localparam [31:0] REG_CNT_MASK_DROPPED_COUNT_RST = 32'd0;
+
 // LIST_DATA (RO, pop): priority-queue lists
 localparam integer REG_LIST_DATA = 'h180;
 localparam integer REG_LIST_DATA_WORD_LSB = 0;
@@ -413,3 +435,6 @@ localparam integer SRAM_PAIR_BANK0 = 524288;
 localparam integer SRAM_PAIR_BANK_WORDS = 65536;
 localparam integer SRAM_PAIR_WORDS = 6;
 localparam integer SRAM_PAIRS_PER_BANK = 10922;
+localparam integer SRAM_MASK_BANK0 = 655360;
+localparam integer SRAM_MASK_BANK_WORDS = 131072;
+localparam integer SRAM_ROW_WORDS = 256;

@@ -85,7 +85,7 @@ module helios_top #(
   endgenerate
 
   // ---- Register block -------------------------------------------------------------------------
-  wire                harris_en, tm_en, pq_en, color_en;
+  wire                harris_en, tm_en, pq_en, color_en, mask_en;
   wire [1:0]          mode;
   wire                soft_reset;
   wire [10:0]         width;
@@ -102,7 +102,7 @@ module helios_top #(
   wire [3:0]          err_clear;
   wire [15:0]         uart_div;
 
-  wire [5:0]  irq_set;
+  wire [REG_IRQ_CAUSES-1:0] irq_set;
   wire        cam_active;
   wire        uart_busy;
   wire [5:0]  uart_level;
@@ -122,6 +122,8 @@ module helios_top #(
   wire        cnt_streak;
   wire [23:0] streak_dropped;
   wire        cnt_list_lost;
+  wire [19:0] mask_addr;
+  wire        mask_done, mask_dropped;
 
   wire [31:0] list_data, streak_data, streak_end;
   wire [7:0]  list_level;
@@ -164,6 +166,7 @@ module helios_top #(
     .tm_en_o           (tm_en),
     .pq_en_o           (pq_en),
     .color_en_o        (color_en),
+    .mask_en_o         (mask_en),
     .mode_o            (mode),
     .soft_reset_o      (soft_reset),
     .width_o           (width),
@@ -194,6 +197,7 @@ module helios_top #(
     .pairs_addr_i      (pairs_addr),
     .pairs_lost_i      (pairs_lost),
     .pairs_frame_i     (pairs_frame),
+    .mask_addr_i       (mask_addr),
     .err_harris_i      (err_harris),
     .err_tm_i          (err_tm),
     .err_streak_i      (err_streak),
@@ -207,6 +211,7 @@ module helios_top #(
     .streak_dropped_i  (streak_dropped),
     .cnt_cam_stall_i   (s_axis_cam_tvalid && !s_axis_cam_tready),
     .cnt_list_lost_i   (cnt_list_lost),
+    .cnt_mask_dropped_i(mask_dropped),
     .list_data_i       (list_data),
     .list_level_i      (list_level),
     .list_pop_o        (list_pop),
@@ -526,6 +531,20 @@ module helios_top #(
   wire        aux_wr_valid, aux_wr_ready;
   wire [19:0] aux_wr_addr;
   wire [31:0] aux_wr_data;
+  wire        pw_wr_valid, pw_wr_ready;
+  wire [19:0] pw_wr_addr;
+  wire [31:0] pw_wr_data;
+  wire        mw_wr_valid;
+  wire [19:0] mw_wr_addr;
+  wire [31:0] mw_wr_data;
+
+  // The SRAM controller's auxiliary port serves the mask writer first: its labels never wait,
+  // so it has a small FIFO and a deadline; the pair writer holds its word until it is taken
+  // (and with it, if it must, the matcher's output).
+  assign aux_wr_valid = mw_wr_valid || pw_wr_valid;
+  assign aux_wr_addr  = mw_wr_valid ? mw_wr_addr : pw_wr_addr;
+  assign aux_wr_data  = mw_wr_valid ? mw_wr_data : pw_wr_data;
+  assign pw_wr_ready  = aux_wr_ready && !mw_wr_valid;
   wire [FRAME_ERR_W-1:0] tm_frame_err;
   wire                   tm_marker_lost;
 
@@ -590,10 +609,10 @@ module helios_top #(
     .s_axis_tready (pair_ready),
     .s_axis_tlast  (pair_last),
     .s_axis_tuser  (pair_user),
-    .wr_valid_o    (aux_wr_valid),
-    .wr_ready_i    (aux_wr_ready),
-    .wr_addr_o     (aux_wr_addr),
-    .wr_data_o     (aux_wr_data),
+    .wr_valid_o    (pw_wr_valid),
+    .wr_ready_i    (pw_wr_ready),
+    .wr_addr_o     (pw_wr_addr),
+    .wr_data_o     (pw_wr_data),
     .done_o        (pairs_done),
     .pair_o        (pair_stored),
     .list_pairs_o  (pairs_count),
@@ -702,6 +721,8 @@ module helios_top #(
 
   wire [31:0] st_data;
   wire        st_valid, st_ready, st_last, st_user;
+  wire [COLORS-1:0] label;
+  wire              label_valid, label_last, label_user;
   wire [FRAME_ERR_W-1:0] streak_frame_err;
 
   color_path #(
@@ -721,6 +742,10 @@ module helios_top #(
     .m_axis_tready(st_ready),
     .m_axis_tlast (st_last),
     .m_axis_tuser (st_user),
+    .label_o      (label),
+    .label_valid_o(label_valid),
+    .label_last_o (label_last),
+    .label_user_o (label_user),
     .color_en_i   (box_en),
     .h_lo_i       (h_lo),
     .h_hi_i       (h_hi),
@@ -737,6 +762,28 @@ module helios_top #(
   );
 
   assign err_streak = streak_frame_err;
+
+  // The thresholded labels into SRAM for software (CONTROL.MASK_EN, sampled with each frame's
+  // first pixel like every setting).
+  mask_writer #(
+    .COLORS(COLORS)
+  ) u_mask_writer (
+    .clk          (clk),
+    .rst          (core_rst),
+    .label_i      (label),
+    .label_valid_i(label_valid),
+    .label_last_i (label_last),
+    .label_user_i (label_user),
+    .en_i         (mask_en),
+    .height_i     (height),
+    .wr_valid_o   (mw_wr_valid),
+    .wr_ready_i   (aux_wr_ready),
+    .wr_addr_o    (mw_wr_addr),
+    .wr_data_o    (mw_wr_data),
+    .done_o       (mask_done),
+    .addr_o       (mask_addr),
+    .dropped_o    (mask_dropped)
+  );
   wire unused_streak_user = st_user;  // frames are delimited by the end words
 
   // Records into STREAK_DATA; each frame end, with the number of that frame's records waiting
@@ -822,6 +869,7 @@ module helios_top #(
   assign irq_set[REG_IRQ_STATUS_LIST_READY_LSB]    = list_ready;
   assign irq_set[REG_IRQ_STATUS_STREAKS_READY_LSB] = streaks_ready;
   assign irq_set[REG_IRQ_STATUS_ERROR_LSB]         = 1'b0;  // helios_regs raises ERROR itself
+  assign irq_set[REG_IRQ_STATUS_MASK_READY_LSB]    = mask_done;
 
 
 

@@ -89,6 +89,8 @@ sw::system::HardwareFrame GoldenDevice::process(std::span<const uint16_t> rgb565
         s.streaks = find_streaks(labels, W, H, 2);
         s.count = static_cast<uint32_t>(s.streaks.size());
         out.streaks = std::move(s);
+        // The mask is the thresholds' labels themselves (docs/system.md, the color mask).
+        if (settings_.color_mask) out.mask = GrayImage{W, H, std::move(labels)};
     }
 
     before_prev_gray_ = prev_gray_;

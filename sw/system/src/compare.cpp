@@ -129,6 +129,14 @@ void hardware(Diff& d, const HardwareFrame& a, const HardwareFrame& b) {
                            d.field("streaks", i + ".x_end", x.x_end, y.x_end);
                        });
                });
+    d.optional("mask", "image", a.mask, b.mask, [&](const GrayImage& ma, const GrayImage& mb) {
+        d.field("mask", "width", ma.width, mb.width);
+        d.field("mask", "height", ma.height, mb.height);
+        d.list("mask", "pixel", ma.pixels, mb.pixels,
+               [&](const std::string& i, uint8_t x, uint8_t y) {
+                   d.field("mask", i, uint32_t{x}, uint32_t{y});
+               });
+    });
     d.field("status", "harris_frame_err", uint32_t{a.status.harris_frame_err},
             uint32_t{b.status.harris_frame_err});
     d.field("status", "tm_frame_err", uint32_t{a.status.tm_frame_err},

@@ -80,7 +80,7 @@ struct RtlDevice::Impl {
 
 RtlDevice::RtlDevice(RtlDeviceOptions options) : impl_(std::make_unique<Impl>(options)) {
     // Every cause interrupts; software reads IRQ_STATUS to see which.
-    impl_->write(hr::kIrqEnable, 0x3F);
+    impl_->write(hr::kIrqEnable, hr::kIrqAll);
 }
 
 RtlDevice::~RtlDevice() = default;
@@ -120,9 +120,9 @@ void RtlDevice::configure(const Settings& s) {
     const uint32_t control = static_cast<uint32_t>(
         hr::ControlHarrisEn::put(1) | hr::ControlTmEn::put(tm ? 1 : 0) |
         hr::ControlPqEn::put(tm ? 0 : 1) | hr::ControlColorEn::put(s.color_enable ? 1 : 0) |
-        hr::ControlMode::put(hr::kModeBoth));
+        hr::ControlMaskEn::put(s.color_mask ? 1 : 0) | hr::ControlMode::put(hr::kModeBoth));
     if (!d.written || d.written->features != s.features ||
-        d.written->color_enable != s.color_enable)
+        d.written->color_enable != s.color_enable || d.written->color_mask != s.color_mask)
         d.write(hr::kControl, control);
     for (unsigned c = 0; c < s.colors.size(); ++c) {
         const sw::system::HsvBox& b = s.colors[c];
@@ -157,6 +157,7 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     bool want_pairs = tm && hk > 0;
     bool want_list = !tm;
     bool want_streaks = s.color_enable;
+    bool want_mask = s.color_enable && s.color_mask;
     bool want_features = true;
     bool want_frame = true;
 
@@ -168,7 +169,7 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
     const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
 
-    while (want_pairs || want_list || want_streaks || want_features || want_frame) {
+    while (want_pairs || want_list || want_streaks || want_mask || want_features || want_frame) {
         auto& dut = d.sim.dut();
         if (!dut.irq_o && !d.sim.run_until([&] { return d.sim.dut().irq_o != 0; },
                                            deadline > d.sim.cycle() ? deadline - d.sim.cycle() : 0))
@@ -183,7 +184,8 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
                                         std::pair{hr::IrqPairsDone::lsb, "PAIRS_DONE"},
                                         std::pair{hr::IrqListReady::lsb, "LIST_READY"},
                                         std::pair{hr::IrqStreaksReady::lsb, "STREAKS_READY"},
-                                        std::pair{hr::IrqError::lsb, "ERROR"}})
+                                        std::pair{hr::IrqError::lsb, "ERROR"},
+                                        std::pair{hr::IrqMaskReady::lsb, "MASK_READY"}})
             if ((cause >> bit) & 1u) events.push_back({irq_cycle, std::string("irq ") + name});
         if (hr::IrqFrameDone::get(cause)) want_frame = false;
         if (hr::IrqFeaturesDone::get(cause)) {
@@ -216,6 +218,19 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
             }
             out.list = std::move(entries);
             want_list = false;
+        }
+        if (hr::IrqMaskReady::get(cause) && want_mask) {
+            // Software reads the mask from SRAM, one byte a pixel in the image layout.
+            namespace fs = formats::sram;
+            const uint32_t base = d.read(hr::kMaskAddr);
+            sw::system::GrayImage m{s.width, s.height, {}};
+            m.pixels.resize(static_cast<size_t>(s.width) * static_cast<size_t>(s.height));
+            for (uint32_t y = 0; y < static_cast<uint32_t>(s.height); ++y)
+                for (uint32_t x = 0; x < static_cast<uint32_t>(s.width); ++x)
+                    m.pixels[y * static_cast<uint32_t>(s.width) + x] = static_cast<uint8_t>(
+                        d.sram.word(base + fs::mask_word(x, y)) >> fs::mask_byte_lsb(x));
+            out.mask = std::move(m);
+            want_mask = false;
         }
         if (hr::IrqStreaksReady::get(cause)) {
             while (hr::StreakLevelEnds::get(d.read(hr::kStreakLevel)) > 0) {
@@ -295,7 +310,7 @@ void RtlDevice::abort_frame(std::span<const uint16_t> rgb565, size_t pixels) {
             d.read(hr::kControl) | static_cast<uint32_t>(hr::ControlSoftReset::put(1)));
     for (int i = 0; i < 16; ++i) d.sim.tick();
     d.write(hr::kErrClear, 0xF);
-    d.write(hr::kIrqStatus, 0x3F);
+    d.write(hr::kIrqStatus, hr::kIrqAll);
     d.write(hr::kCntClear, 1);
     d.hw_frames = 0;
     ++d.frames;

@@ -138,9 +138,17 @@ TEST(SystemRegisters, ReadOnlyIgnoresWritesAndUnmappedIsSlverr) {
         EXPECT_EQ(b.write(r.offset, ~before), kAxiOkay);
         EXPECT_EQ(b.rd(r.offset), before);
     }
-    // Holes in the map, the colors the build does not have, the end of the window.
-    for (uint32_t a : {0x028u, 0x02Cu, 0x03Cu, 0x048u, 0x070u, 0x08Cu, 0x0A0u, 0x0FCu, 0x114u,
-                       0x148u, 0x1ACu, 0x800u, 0xFFCu}) {
+    // Every hole in the map (the colors the build does not have among them) and the end of
+    // the window.
+    std::vector<uint32_t> holes{0x800u, 0xFFCu};
+    for (uint32_t a = 0; a < 0x200; a += 4) {
+        bool named = false;
+        for (const hr::RegDesc& r : hr::kRegisters)
+            named = named || (r.offset == a && hr::mapped(r, kBuild.colors));
+        if (!named) holes.push_back(a);
+    }
+    ASSERT_GT(holes.size(), 20u);
+    for (uint32_t a : holes) {
         SCOPED_TRACE(helios::tb::hex(a));
         EXPECT_EQ(b.read(a).resp, kAxiSlverr);
         EXPECT_EQ(b.write(a, 0x12345678), kAxiSlverr);

@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "helios/formats/registers.hpp"
+#include "helios/formats/sram.hpp"
 #include "helios/golden/rgb565.hpp"
 #include "helios/golden/system_device.hpp"
 #include "helios/tb/fst_names.hpp"
@@ -62,6 +63,8 @@ void expect_same(const hs::HardwareFrame& g, const hs::HardwareFrame& r, uint64_
     if (g.list) EXPECT_EQ(*r.list, *g.list);
     ASSERT_EQ(r.streaks.has_value(), g.streaks.has_value());
     if (g.streaks) EXPECT_EQ(*r.streaks, *g.streaks);
+    ASSERT_EQ(r.mask.has_value(), g.mask.has_value());
+    if (g.mask) EXPECT_TRUE(*r.mask == *g.mask) << "the color masks differ";
     EXPECT_EQ(r.status, g.status);
 }
 
@@ -124,6 +127,42 @@ TEST(SystemLockstep, SettingsChangingEveryFrame) {
         }
         if (k == 7) EXPECT_FALSE(r.pairs->pairs.empty());
     }
+}
+
+// The color mask (CONTROL.MASK_EN): every pixel's labels read back from SRAM equal the golden
+// thresholds', on a width whose lines end in a short word too; masks alternate between the two
+// banks, none is written while the enable is off, and no word is lost.
+TEST(SystemColorMask, EveryPixelInSramAlternatingBanks) {
+    namespace fsr = helios::formats::sram;
+    const cv::Mat photo = photograph();
+    RtlDevice rtl;
+    helios::golden::GoldenDevice golden;
+    hs::Settings s;
+    s.width = 160;
+    s.height = 120;
+    s.color_mask = true;
+    std::vector<uint32_t> banks;
+    size_t labelled = 0;
+    for (int k = 0; k < 6; ++k) {
+        if (k == 2) s.width = 157, s.height = 41;  // 157 = 4 * 39 + 1: a one-pixel last word
+        if (k == 4) s.color_mask = false;
+        if (k == 5) s.color_mask = true;
+        golden.configure(s);
+        rtl.configure(s);
+        const std::vector<uint16_t> f = scene(photo, k, k % 2, {s.width, s.height});
+        const hs::HardwareFrame g = golden.process(f);
+        const hs::HardwareFrame r = rtl.process(f);
+        expect_same(g, r, static_cast<uint64_t>(k));
+        ASSERT_EQ(r.mask.has_value(), s.color_mask) << "frame " << k;
+        banks.push_back(rtl.read_reg(hr::kMaskAddr));
+        if (r.mask)
+            for (uint8_t p : r.mask->pixels) labelled += p != 0;
+    }
+    // Frames 0..3 and 5 wrote masks; frame 4 left MASK_ADDR where frame 3 put it.
+    const uint32_t b0 = fsr::mask_bank_base(0), b1 = fsr::mask_bank_base(1);
+    EXPECT_EQ(banks, (std::vector<uint32_t>{b0, b1, b0, b1, b1, b0}));
+    EXPECT_GT(labelled, 500u) << "the dots' pixels carry labels";
+    EXPECT_EQ(rtl.read_reg(hr::kCntMaskDropped), 0u);
 }
 
 // A soft reset in the middle of a frame: the next frames are processed as by hardware fresh

@@ -50,7 +50,7 @@ constexpr FieldDesc field(const char* name, uint32_t reset, const char* doc,
 inline constexpr unsigned kAddrBits = 12;         // 4 KiB window
 inline constexpr uint32_t kIdValue = 0x48454C49;  // "HELI"
 inline constexpr uint32_t kVersionMajor = 1;
-inline constexpr uint32_t kVersionMinor = 0;
+inline constexpr uint32_t kVersionMinor = 1;
 inline constexpr unsigned kMaxColors = 8;
 inline constexpr uint32_t kColorStride = 0x10;
 
@@ -78,6 +78,7 @@ inline constexpr uint32_t kPairsLost = 0x064;
 inline constexpr uint32_t kPairsFrame = 0x068;
 inline constexpr uint32_t kTmPredA = 0x06C;
 inline constexpr uint32_t kTmPredB = 0x070;
+inline constexpr uint32_t kMaskAddr = 0x074;
 inline constexpr uint32_t kColorBase = 0x080;  // color c: kColorBase + c * kColorStride + 0/4/8
 constexpr uint32_t color_h(unsigned c) {
     return kColorBase + c * kColorStride + 0x0;
@@ -103,6 +104,7 @@ inline constexpr uint32_t kCntStreakDropped = 0x138;
 inline constexpr uint32_t kCntCamStall = 0x13C;
 inline constexpr uint32_t kCntClear = 0x140;
 inline constexpr uint32_t kCntListLost = 0x144;
+inline constexpr uint32_t kCntMaskDropped = 0x148;
 inline constexpr uint32_t kListData = 0x180;
 inline constexpr uint32_t kListLevel = 0x184;
 inline constexpr uint32_t kStreakData = 0x190;
@@ -128,6 +130,7 @@ using ControlHarrisEn = Field<0, 1>;
 using ControlTmEn = Field<1, 1>;
 using ControlPqEn = Field<2, 1>;
 using ControlColorEn = Field<3, 1>;
+using ControlMaskEn = Field<4, 1>;
 using ControlMode = Field<8, 2>;
 using ControlSoftReset = Field<31, 1>;
 using StatusCamActive = Field<0, 1>;
@@ -140,6 +143,10 @@ using IrqPairsDone = Field<2, 1>;
 using IrqListReady = Field<3, 1>;
 using IrqStreaksReady = Field<4, 1>;
 using IrqError = Field<5, 1>;
+using IrqMaskReady = Field<6, 1>;
+// Every interrupt cause: IRQ_STATUS and IRQ_ENABLE bits [kIrqCauses-1:0].
+inline constexpr unsigned kIrqCauses = 7;
+inline constexpr uint32_t kIrqAll = (1u << kIrqCauses) - 1;
 using HarrisThreshold = Field<0, 13>;
 using HarrisNms = Field<0, 1>;
 using Count19 = Field<0, 19>;
@@ -200,6 +207,8 @@ inline constexpr std::array kControlFields{
     field<ControlTmEn>("TM_EN", 1, "template matcher: pairs into SRAM"),
     field<ControlPqEn>("PQ_EN", 0, "priority queue: the list into its FIFO"),
     field<ControlColorEn>("COLOR_EN", 1, "color path: streaks into their FIFO"),
+    field<ControlMaskEn>("MASK_EN", 0,
+                         "color mask: each pixel's labels into SRAM (with COLOR_EN; MASK_ADDR)"),
     field<ControlMode>("MODE", kModeBoth, "0 hover, 1 target, 2 or 3 both (see below)"),
     field<ControlSoftReset>("SOFT_RESET", 0,
                             "write 1: reset every core and FIFO for one cycle (reads 0)")};
@@ -216,7 +225,8 @@ inline constexpr std::array kIrqFields{
     field<IrqPairsDone>("PAIRS_DONE", 0, "a pair list is in SRAM (PAIRS_*)"),
     field<IrqListReady>("LIST_READY", 0, "a priority-queue list is in LIST_DATA"),
     field<IrqStreaksReady>("STREAKS_READY", 0, "a frame's streaks are in STREAK_*"),
-    field<IrqError>("ERROR", 0, "a sticky error bit of ERR_* was set")};
+    field<IrqError>("ERROR", 0, "a sticky error bit of ERR_* was set"),
+    field<IrqMaskReady>("MASK_READY", 0, "a frame's color mask is in SRAM (MASK_ADDR)")};
 inline constexpr std::array kHarrisThresholdFields{
     field<HarrisThreshold>("THRESHOLD", 0, "features need strength > THRESHOLD")};
 inline constexpr std::array kHarrisNmsFields{
@@ -245,6 +255,8 @@ inline constexpr std::array kPairsFrameFields{field<Whole>(
     "LISTS", 0,
     "lists completed since reset: the last one matched camera frame LISTS-1's features in frame "
     "LISTS")};
+inline constexpr std::array kMaskAddrFields{
+    field<SramAddr>("ADDR", 0, "SRAM word address of the last complete color mask")};
 inline constexpr std::array kColorHFields{
     field<ColorLo>("H_LO", 0, "hue lower bound (0..179), inclusive"),
     field<ColorHi>("H_HI", 179, "hue upper bound; H_LO > H_HI wraps through 0"),
@@ -274,6 +286,8 @@ inline constexpr std::array kTmOverflowFields{field<Field<0, 24>>(
 inline constexpr std::array kStreakDroppedFields{field<Field<0, 24>>(
     "COUNT", 0,
     "the streak finder's saturating count; cleared by ERR_CLEAR.STREAK, not CNT_CLEAR")};
+inline constexpr std::array kMaskDroppedFields{field<Whole>(
+    "COUNT", 0, "mask words the SRAM could not take in time (saturating; CNT_CLEAR zeroes it)")};
 inline constexpr std::array kCntClearFields{
     field<CntClearAll>("ALL", 0, "write 1: zero every CNT_* register")};
 inline constexpr std::array kListDataFields{field<Whole>(
@@ -353,6 +367,7 @@ inline constexpr auto kRegisters = [] {
                 "per-feature search prediction: each feature's offset adds (A x - B y) / 2^16"},
         RegDesc{"TM_PRED_B", kTmPredB, Access::kRW, kTmPredBFields,
                 "per-feature search prediction: each feature's offset adds (B x + A y) / 2^16"},
+        RegDesc{"MASK_ADDR", kMaskAddr, Access::kRO, kMaskAddrFields, "last color mask"},
     };
     constexpr std::array tail{
         RegDesc{"ERR_HARRIS", kErrHarris, Access::kRO, kErrFrameFields, "Harris frame_err_o"},
@@ -377,6 +392,8 @@ inline constexpr auto kRegisters = [] {
         RegDesc{"CNT_CLEAR", kCntClear, Access::kWO, kCntClearFields, "counter reset"},
         RegDesc{"CNT_LIST_LOST", kCntListLost, Access::kRO, kCounterFields,
                 "priority-queue lists dropped: LIST_DATA had no room for a whole list"},
+        RegDesc{"CNT_MASK_DROPPED", kCntMaskDropped, Access::kRO, kMaskDroppedFields,
+                "color-mask words lost"},
         RegDesc{"LIST_DATA", kListData, Access::kRPop, kListDataFields, "priority-queue lists"},
         RegDesc{"LIST_LEVEL", kListLevel, Access::kRO, kListLevelFields, "priority-queue lists"},
         RegDesc{"STREAK_DATA", kStreakData, Access::kRPop, kStreakDataFields, "streak records"},

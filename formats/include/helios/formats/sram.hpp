@@ -22,6 +22,26 @@ inline constexpr uint32_t kPairBank0 = 0x80000;
 inline constexpr uint32_t kPairBankWords = 0x10000;
 inline constexpr uint32_t kPairBanks = 2;
 
+// The color mask (CONTROL.MASK_EN): each pixel's labels from the color thresholds, bit c for
+// color c, one byte a pixel in the image ring's layout (word {y[8:0], x[9:2]}, pixel x in byte
+// x mod 4), so a mask and the gray image of one frame share their word offsets. Masks alternate
+// between two banks like the pair lists; MASK_ADDR gives the last complete one.
+inline constexpr uint32_t kMaskBank0 = 0xA0000;
+inline constexpr uint32_t kMaskBankWords = kSlotWords;
+inline constexpr uint32_t kMaskBanks = 2;
+inline constexpr unsigned kMaskPixelsPerWord = 4;
+
+constexpr uint32_t mask_bank_base(uint32_t bank) {
+    return kMaskBank0 + bank * kMaskBankWords;
+}
+// The word of pixel (x, y) in a mask bank, and the pixel's byte within it.
+constexpr uint32_t mask_word(uint32_t x, uint32_t y) {
+    return y * kRowWords + x / kMaskPixelsPerWord;
+}
+constexpr unsigned mask_byte_lsb(uint32_t x) {
+    return 8 * (x % kMaskPixelsPerWord);
+}
+
 // A pair in SRAM: its three 64-bit beats, low word first.
 inline constexpr uint32_t kPairWords = 2 * tm::kBeatsPerPair;
 inline constexpr uint32_t kPairsPerBank = kPairBankWords / kPairWords;  // 10,922
@@ -41,5 +61,12 @@ constexpr tm::Pair unpack_pair(const std::array<uint32_t, kPairWords>& w) {
                        uint64_t{w[2]} | (uint64_t{w[3]} << 32),
                        uint64_t{w[4]} | (uint64_t{w[5]} << 32)});
 }
+
+static_assert(kPairBank0 + kPairBanks * kPairBankWords <= kMaskBank0,
+              "the mask banks start above the pair banks");
+static_assert(kMaskBank0 + kMaskBanks * kMaskBankWords <= (1u << kAddrBits),
+              "the mask banks fit the SRAM");
+static_assert((1u << kRingSlotsLog2) * kSlotWords <= kPairBank0,
+              "the image ring ends below the pair banks");
 
 }  // namespace helios::formats::sram

@@ -57,6 +57,7 @@ struct Settings {
     int pred_a = 0;
     int pred_b = 0;
     bool color_enable = true;  // the colour path (HSV, thresholds, streaks)
+    bool color_mask = false;   // the thresholds' labels into SRAM as well (needs color_enable)
     std::array<HsvBox, 2> colors{kRedBox, kCyanBox};
     friend bool operator==(const Settings&, const Settings&) = default;
 };
@@ -104,6 +105,9 @@ struct HardwareFrame {
     std::optional<std::vector<formats::Feature>> list;
     // This frame's streaks; absent when Settings::color_enable is false.
     std::optional<color::StreakFrame> streaks;
+    // Its color mask, one byte a pixel (bit c: color c's box holds the pixel), row-major; present
+    // when Settings::color_mask and color_enable are set.
+    std::optional<GrayImage> mask;
     Status status;
     uint64_t cycles = 0;  // co-simulation: clock cycles the frame took (0 for a model)
 };
