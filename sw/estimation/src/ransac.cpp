@@ -89,42 +89,33 @@ std::vector<std::size_t> inliers_of(const Similarity& s, std::span<const PointPa
 
 }  // namespace
 
-namespace {
-
-// Rounds of: refine every current inlier on the pixels (warped by the current estimate's rotation
-// and scale), fit over the refined ones, re-select the inliers under the fit. Points are replaced
-// only where a refinement succeeded; the others keep their starting position and stay out of
-// the fit.
-void refine_on_pixels(std::span<const PointPair> start, const ImagePair& images,
-                      const RansacConfig& cfg, RansacResult& res) {
+std::optional<PixelRefinement> refine_on_pixels(std::span<const PointPair> start,
+                                                std::span<const std::size_t> inliers,
+                                                const Similarity& estimate, const ImagePair& images,
+                                                const RansacConfig& cfg) {
     const double thr_sq = cfg.inlier_threshold * cfg.inlier_threshold;
-    std::vector<PointPair> cur(start.begin(), start.end());
-    Similarity est = *res.estimate;
-    std::vector<std::size_t> in = res.inliers, used;
+    PixelRefinement out{estimate, {}, std::vector<PointPair>(start.begin(), start.end())};
+    std::vector<std::size_t> in(inliers.begin(), inliers.end());
     for (int round = 0; round < cfg.gradient.rounds; ++round) {
         std::vector<std::size_t> ok;
         for (std::size_t i : in) {
-            const auto q = refine_match(images, start[i].from(), start[i].to(), est, cfg.gradient);
+            const auto q =
+                refine_match(images, start[i].from(), start[i].to(), out.estimate, cfg.gradient);
             if (!q) continue;
-            cur[i].x2 = q->x;
-            cur[i].y2 = q->y;
+            out.points[i].x2 = q->x;
+            out.points[i].y2 = q->y;
             ok.push_back(i);
         }
         if (ok.size() < 3) break;
-        const auto fit = fit_similarity_lsq(cur, ok);
+        const auto fit = fit_similarity_lsq(out.points, ok);
         if (!fit) break;
-        est = *fit;
-        used = std::move(ok);
-        in = inliers_of(est, cur, thr_sq);
+        out.estimate = *fit;
+        out.refined = std::move(ok);
+        in = inliers_of(out.estimate, out.points, thr_sq);
     }
-    if (used.empty()) return;  // nothing refined: the estimate from the SSD positions stands
-    res.estimate = est;
-    res.inliers = std::move(used);
-    res.refined = res.inliers.size();
-    res.points = std::move(cur);
+    if (out.refined.empty()) return std::nullopt;
+    return out;
 }
-
-}  // namespace
 
 RansacResult estimate_similarity_ransac(std::span<const formats::tm::Pair> records,
                                         const RansacConfig& cfg) {
@@ -147,8 +138,16 @@ RansacResult estimate_similarity_ransac(std::span<const formats::tm::Pair> recor
         points.push_back(cfg.subpixel ? refine_subpixel(records[k]) : integer_points(records[k]));
     }
     RansacResult res = estimate_similarity_ransac(std::span<const PointPair>(points), cfg);
-    if (res.ok() && cfg.gradient.enable && !images.earlier.empty() && !images.later.empty())
-        refine_on_pixels(points, images, cfg, res);
+    if (res.ok() && cfg.gradient.enable && !images.earlier.empty() && !images.later.empty()) {
+        // Points are replaced only where a refinement succeeded; the others keep their starting
+        // position and stay out of the fit. Nothing refined: the SSD positions' estimate stands.
+        if (auto ref = refine_on_pixels(points, res.inliers, *res.estimate, images, cfg)) {
+            res.estimate = ref->estimate;
+            res.inliers = std::move(ref->refined);
+            res.refined = res.inliers.size();
+            res.points = std::move(ref->points);
+        }
+    }
     // Back to record indices; the left-out records keep their reported positions.
     std::vector<PointPair> all = integer_points(records);
     for (std::size_t i = 0; i < keep.size(); ++i) all[keep[i]] = res.points[i];

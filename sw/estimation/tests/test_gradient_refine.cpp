@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The default chain's parts beyond the thesis: gradient refinement on the pixels, minima on the
-// edge of the valid windows left out, and the search prediction registers.
+// edge of the valid windows left out, the search prediction registers, keyframes.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -11,6 +12,7 @@
 
 #include "helios/golden/tm.hpp"
 #include "helios/sw/estimation/gradient_refine.hpp"
+#include "helios/sw/estimation/hover.hpp"
 #include "helios/sw/estimation/ransac.hpp"
 #include "helios/sw/estimation/search_prediction.hpp"
 
@@ -178,4 +180,85 @@ TEST(SearchPrediction, GoldenOffsetsFollowThePredictedMotion) {
     EXPECT_GE(wild.a, -32768);
     EXPECT_LE(wild.a, 32767);
     EXPECT_EQ(sw::search_prediction({std::nan(""), 1.0, 0.0, 0.0}).b, 0);
+}
+
+namespace {
+
+// The matcher's records of a frame pair moved by `step`: a grid of features, each matched at the
+// whole pixel nearest its true position with flat neighbours (so the parabola adds nothing).
+std::vector<helios::formats::tm::Pair> grid_records(int w, int h, const sw::Similarity& step) {
+    std::vector<helios::formats::tm::Pair> recs;
+    for (int y = 16; y < h - 16; y += 8)
+        for (int x = 16; x < w - 16; x += 8) {
+            const sw::Point2 q = step.apply({double(x), double(y)});
+            if (q.x < 8 || q.y < 8 || q.x > w - 9 || q.y > h - 9) continue;
+            helios::formats::tm::Pair p;
+            p.x = static_cast<uint32_t>(x);
+            p.y = static_cast<uint32_t>(y);
+            p.x2 = static_cast<uint32_t>(std::lround(q.x));
+            p.y2 = static_cast<uint32_t>(std::lround(q.y));
+            p.nbr_valid = helios::formats::tm::kNbrAll;
+            p.ssd_nbr = {100, 100, 100, 100};
+            recs.push_back(p);
+        }
+    return recs;
+}
+
+}  // namespace
+
+// Keyframes: every step measured against the kept frame, so the accumulated pose has the error
+// of one comparison, not the sum of every frame's; renewed once the scene has turned too far;
+// dropped when a frame pair has no estimate.
+TEST(Keyframes, TheAccumulatedPoseDoesNotRandomWalk) {
+    const int w = 160, h = 120;
+    const sw::Point2 c{79.5, 59.5};
+    const sw::Similarity step = sw::Similarity::about(c, 0.004, 1.002, 0.37, -0.29);
+    sw::RansacConfig cfg;
+    cfg.inlier_threshold = 1.0;
+    sw::HoverEstimator with(cfg), without(cfg, {.enable = false});
+    sw::Similarity truth = sw::Similarity::identity();
+    std::vector<uint8_t> prev = render(w, h, truth);
+    const int frames = 12;
+    for (int k = 0; k < frames; ++k) {
+        const std::vector<helios::formats::tm::Pair> recs = grid_records(w, h, step);
+        truth = step.compose(truth);
+        const std::vector<uint8_t> next = render(w, h, truth);
+        const sw::ImagePair im{{prev, w, h}, {next, w, h}};
+        ASSERT_TRUE(with.push(recs, im).measured);
+        ASSERT_TRUE(without.push(recs, im).measured);
+        // After the first pair every step is measured against frame 0.
+        EXPECT_EQ(with.keyframe_age(), static_cast<std::size_t>(k + 1));
+        if (k > 0) EXPECT_GT(with.keyframe_inliers(), recs.size() / 2);
+        EXPECT_EQ(without.keyframe_age(), 0u);
+        prev = next;
+    }
+    const auto end_error = [&](const sw::HoverEstimator& e) {
+        return distance(e.accumulator().last().cumulative.apply(c), truth.apply(c));
+    };
+    std::cout << "[ MEASURED ] centre error after " << frames << " frames: keyframes "
+              << end_error(with) << " px, frame to frame " << end_error(without) << " px\n";
+    EXPECT_LT(end_error(with), 0.00025);  // measured 0.00020 px (0.090 without), +25 %
+    EXPECT_LT(end_error(with), end_error(without));
+
+    // A turn past max_rotation renews the keyframe: the pair's earlier frame becomes it.
+    sw::HoverEstimator turning(cfg, {.max_rotation = 0.01});
+    const sw::Similarity turn = sw::Similarity::about(c, 0.004, 1.0);
+    truth = sw::Similarity::identity();
+    prev = render(w, h, truth);
+    std::vector<std::size_t> ages;
+    for (int k = 0; k < 5; ++k) {
+        const auto recs = grid_records(w, h, turn);
+        truth = turn.compose(truth);
+        const std::vector<uint8_t> next = render(w, h, truth);
+        ASSERT_TRUE(turning.push(recs, {{prev, w, h}, {next, w, h}}).measured);
+        ages.push_back(turning.keyframe_age());
+        prev = next;
+    }
+    // 0.004 rad a frame: the keyframe is renewed once it is more than 0.01 rad behind.
+    EXPECT_EQ(ages, (std::vector<std::size_t>{1, 2, 1, 2, 1}));
+    // No estimate (no records): no keyframe, and the next pair starts a new one.
+    EXPECT_FALSE(
+        turning.push(std::vector<helios::formats::tm::Pair>{}, {{prev, w, h}, {prev, w, h}})
+            .measured);
+    EXPECT_EQ(turning.keyframe_age(), 0u);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -44,26 +45,66 @@ private:
     std::vector<HoverSample> samples_;
 };
 
+// Keyframes (beyond the thesis, docs/estimation.md 2.6): with the matcher's images, each frame's
+// step is measured against a kept earlier frame (the keyframe) rather than only against the
+// previous frame, so that the per-frame errors do not add up while the keyframe lasts.
+struct KeyframeConfig {
+    bool enable = true;
+    // The keyframe is renewed (the pair's earlier frame becomes the next keyframe) once fewer
+    // than this fraction of its features still refine as inliers, or the scene has turned or
+    // zoomed by more than these since it (the 9x9 windows compared turned and scaled by more
+    // look less alike: bilinear samples of a zoomed image are blurred differently).
+    double renew_fraction = 0.5;
+    double max_rotation = 0.35;   // rad (20 degrees)
+    double max_log_scale = 0.15;  // |ln scale| (16 %)
+    // Fewer refined inliers than this (or than a quarter of the keyframe's features) and the
+    // keyframe is dropped for the frame-to-frame estimate.
+    std::size_t min_features = 8;
+};
+
 // RANSAC per frame, then the accumulator.
 class HoverEstimator {
 public:
-    explicit HoverEstimator(RansacConfig config = {}) : cfg_(config) {}
+    explicit HoverEstimator(RansacConfig config = {}, KeyframeConfig keyframe = {})
+        : cfg_(config), key_cfg_(keyframe) {}
 
     // The seed advances per frame (config.seed + frame index) so frames sample independently
     // while the whole run stays reproducible.
     const HoverSample& push(std::span<const formats::tm::Pair> pairs);
-    // With the matcher's two images: the gradient refinement too (RansacConfig::gradient).
+    // With the matcher's two images: the gradient refinement too (RansacConfig::gradient), and
+    // the step measured against the keyframe (KeyframeConfig; the estimator keeps a copy of it).
     const HoverSample& push(std::span<const formats::tm::Pair> pairs, const ImagePair& images);
     const HoverSample& push(std::span<const PointPair> pairs);
     const RansacResult& last_ransac() const { return last_; }
     const HoverAccumulator& accumulator() const { return acc_; }
+    // Frames since the keyframe was taken (0: no keyframe) and the refined inliers of the last
+    // step measured against it (0: the step was the frame-to-frame estimate).
+    std::size_t keyframe_age() const { return key_.valid ? key_.age : 0; }
+    std::size_t keyframe_inliers() const { return key_inliers_; }
 
 private:
     RansacConfig frame_config() const;
+    const HoverSample& push_frame_to_frame();
+    // The step of this frame pair from the keyframe, or the frame-to-frame estimate; keeps the
+    // keyframe up to date.
+    std::optional<Similarity> keyframe_step(const ImagePair& images);
+
+    struct Keyframe {
+        bool valid = false;
+        std::vector<uint8_t> pixels;
+        int width = 0, height = 0;
+        std::vector<PointPair> features;  // (x, y): the keyframe's inlier features
+        Similarity to_now;                // keyframe -> the last frame
+        std::size_t age = 0;
+        GrayView view() const { return {pixels, width, height}; }
+    };
 
     RansacConfig cfg_;
+    KeyframeConfig key_cfg_;
     RansacResult last_;
     HoverAccumulator acc_;
+    Keyframe key_;
+    std::size_t key_inliers_ = 0;
 };
 
 }  // namespace helios::sw

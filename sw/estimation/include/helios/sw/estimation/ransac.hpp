@@ -99,4 +99,20 @@ RansacResult estimate_similarity_ransac(std::span<const formats::tm::Pair> pairs
 RansacResult estimate_similarity_ransac(std::span<const PointPair> pairs,
                                         const RansacConfig& config = {});
 
+// The pixel refinement (docs/estimation.md 2.3) on its own: rounds of refining every current
+// inlier of `start` with refine_match (warped by the current estimate's rotation and scale,
+// started at its `to()`), a least-squares fit over the refined ones, and re-selecting the
+// inliers under the fit (config.inlier_threshold), config.gradient.rounds times. `points` is
+// `start` with the refined positions; `refined` indexes the pairs of the last fit. Nothing when
+// no round had three refined pairs to fit.
+struct PixelRefinement {
+    Similarity estimate;
+    std::vector<std::size_t> refined;
+    std::vector<PointPair> points;
+};
+std::optional<PixelRefinement> refine_on_pixels(std::span<const PointPair> start,
+                                                std::span<const std::size_t> inliers,
+                                                const Similarity& estimate, const ImagePair& images,
+                                                const RansacConfig& config);
+
 }  // namespace helios::sw
