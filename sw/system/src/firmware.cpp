@@ -20,7 +20,7 @@ Firmware::Firmware(Device& device, FirmwareConfig config)
     : device_(device),
       cfg_(std::move(config)),
       mode_(cfg_.start_mode),
-      hover_(cfg_.ransac),
+      hover_(cfg_.ransac, cfg_.keyframe),
       target_(cfg_.target) {
     if (cfg_.switching.acquire_frames < 1 || cfg_.switching.lose_frames < 1)
         throw std::invalid_argument(
@@ -59,9 +59,10 @@ void Firmware::run_hover(const HardwareFrame& hw, FrameRecord& rec) {
     HoverRecord& h = rec.hover;
     if (hw.pairs) {
         h.ran = true;
-        // The gradient refinement reads its windows from the matcher's two images.
+        // The gradient refinement and the keyframe read their windows from the matcher's two
+        // images.
         std::array<GrayImage, 2> im;
-        if (cfg_.ransac.gradient.enable) im = device_.matcher_images();
+        if (cfg_.ransac.gradient.enable || cfg_.keyframe.enable) im = device_.matcher_images();
         const ImagePair images{{im[0].pixels, im[0].width, im[0].height},
                                {im[1].pixels, im[1].width, im[1].height}};
         hover_.push(std::span<const formats::tm::Pair>(hw.pairs->pairs), images);
@@ -109,7 +110,8 @@ SearchPrediction Firmware::predicted_search(const FrameRecord& rec) const {
                 return search_prediction(*s);
         }
     }
-    if (rec.hover.estimate) return search_prediction(*rec.hover.estimate);
+    // The hover step (from the keyframe where there is one), not the frame-to-frame estimate.
+    if (rec.hover.sample.measured) return search_prediction(rec.hover.sample.step);
     return {};
 }
 

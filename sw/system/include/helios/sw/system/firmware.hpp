@@ -35,6 +35,9 @@ struct FirmwareConfig {
     Mode start_mode = Mode::kHover;
     ModeSwitching switching;
     RansacConfig ransac;  // sw/estimation defaults
+    // Hover steps measured against a kept keyframe (docs/estimation.md 2.6); the firmware keeps
+    // a copy of the keyframe's image, read from the matcher's ring like the pair's two images.
+    KeyframeConfig keyframe;
     // Place every feature's search area where the last estimate predicts it (docs/estimation.md
     // 2.5): hover mode from the last frame pair's step, target mode from the Kalman filters'
     // dots. When on, it sets the template matcher's offset and prediction registers and
