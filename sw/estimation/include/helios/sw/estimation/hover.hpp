@@ -55,8 +55,8 @@ struct KeyframeConfig {
     // zoomed by more than these since it (the 9x9 windows compared turned and scaled by more
     // look less alike: bilinear samples of a zoomed image are blurred differently).
     double renew_fraction = 0.5;
-    double max_rotation = 0.35;   // rad (20 degrees)
-    double max_log_scale = 0.15;  // |ln scale| (16 %)
+    double max_rotation = 0.6;   // rad (34 degrees)
+    double max_log_scale = 0.3;  // |ln scale| (35 %)
     // Fewer refined inliers than this (or than a quarter of the keyframe's features) and the
     // keyframe is dropped for the frame-to-frame estimate.
     std::size_t min_features = 8;
