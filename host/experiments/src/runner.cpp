@@ -28,8 +28,10 @@ std::string_view method_name(Method m) {
             return "ours + parabola + LS (previous default)";
         case Method::kGradient:
             return "ours + edge rejection + gradient + LS";
+        case Method::kPredicted:
+            return "ours + ... + predicted search";
         case Method::kDefault:
-            return "ours + ... + predicted search (default)";
+            return "ours + ... + keyframes (default)";
         case Method::kOpenCvTm:
             return "OpenCV Harris + matchTemplate";
         case Method::kOpenCvLk:
@@ -40,7 +42,7 @@ std::string_view method_name(Method m) {
 
 sw::RansacConfig ransac_for(Method m, sw::RansacConfig base, double threshold) {
     base.inlier_threshold = threshold;
-    const bool modern = m == Method::kGradient || m == Method::kDefault;
+    const bool modern = m == Method::kGradient || m == Method::kPredicted || m == Method::kDefault;
     base.subpixel = m == Method::kSubpixel || m == Method::kBoth || modern;
     base.refine_lsq = m == Method::kLsq || m == Method::kBoth || modern;
     base.reject_edge_minima = modern;
@@ -56,8 +58,11 @@ double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-constexpr std::size_t kOurs = 6;  // kThesis .. kDefault
-constexpr std::size_t kPredicted = static_cast<std::size_t>(Method::kDefault);
+constexpr std::size_t kOurs = 7;  // kThesis .. kDefault
+// The methods that search where their own last estimate predicts.
+bool predicts(std::size_t i) {
+    return kAllMethods[i] == Method::kPredicted || kAllMethods[i] == Method::kDefault;
+}
 
 // Sensor noise on a rendered frame: Gaussian, rounded and saturated to 8 bits.
 void add_noise(cv::Mat& frame, double sigma, uint64_t seed) {
@@ -99,11 +104,15 @@ ExperimentResult run_experiment(const Experiment& e, const cv::Mat& source, cons
     r.experiment = e;
     r.frames = n;
 
-    // Ours: one HoverEstimator per method. All but the predicted one share the matcher's
-    // pairs at offset 0; the predicted one runs the matcher again with its own last estimate.
+    // Ours: one HoverEstimator per method, keyframes only in the default. All but the predicted
+    // ones share the matcher's pairs at offset 0; each predicted one runs the matcher again with
+    // its own last estimate.
     std::array<std::optional<sw::HoverEstimator>, kOurs> ours;
-    for (std::size_t i = 0; i < kOurs; ++i)
-        ours[i].emplace(ransac_for(kAllMethods[i], cfg.ransac, cfg.inlier_threshold));
+    for (std::size_t i = 0; i < kOurs; ++i) {
+        sw::KeyframeConfig key = cfg.keyframe;
+        key.enable = kAllMethods[i] == Method::kDefault;
+        ours[i].emplace(ransac_for(kAllMethods[i], cfg.ransac, cfg.inlier_threshold), key);
+    }
     OpenCvEstimatorConfig cv_cfg = cfg.opencv;
     cv_cfg.ransac_threshold = cfg.inlier_threshold;
     sw::HoverAccumulator cv_tm, cv_lk;
@@ -140,7 +149,8 @@ ExperimentResult run_experiment(const Experiment& e, const cv::Mat& source, cons
     add_noise(prev, e.noise_sigma, cfg.noise_seed);
     r.render_seconds += seconds_since(t0);
     double features = 0.0, pairs = 0.0;
-    sw::Similarity predicted = sw::Similarity::identity();  // the predicted method's last step
+    // The predicting methods' last steps.
+    std::array<sw::Similarity, kOurs> predicted{};
     for (std::size_t k = 0; k < n; ++k) {
         truth = motion.steps[k].compose(truth);
         t0 = Clock::now();
@@ -152,22 +162,26 @@ ExperimentResult run_experiment(const Experiment& e, const cv::Mat& source, cons
         t0 = Clock::now();
         const std::vector<golden::TmFeature> feats = helios_features(prev, cfg.front);
         const HeliosPairs hp = helios_match(prev, next, feats);
-        const sw::SearchPrediction sp = sw::search_prediction(predicted);
-        const HeliosPairs hp_pred =
-            helios_match(prev, next, feats, golden::TmConfig{sp.dx, sp.dy, sp.a, sp.b});
+        std::array<std::optional<HeliosPairs>, kOurs> hp_pred;
+        for (std::size_t i = 0; i < kOurs; ++i) {
+            if (!predicts(i)) continue;
+            const sw::SearchPrediction sp = sw::search_prediction(predicted[i]);
+            hp_pred[i] =
+                helios_match(prev, next, feats, golden::TmConfig{sp.dx, sp.dy, sp.a, sp.b});
+        }
         r.helios_front_seconds += seconds_since(t0);
         features += static_cast<double>(hp.features);
         pairs += static_cast<double>(hp.pairs.size());
         const sw::ImagePair images{gray_view(prev), gray_view(next)};
         for (std::size_t i = 0; i < kOurs; ++i) {
             MethodResult& mr = r.methods[i];
-            const HeliosPairs& src = i == kPredicted ? hp_pred : hp;
+            const HeliosPairs& src = hp_pred[i] ? *hp_pred[i] : hp;
             t0 = Clock::now();
             const sw::HoverSample& s =
                 ours[i]->push(std::span<const formats::tm::Pair>(src.pairs), images);
             mr.seconds += seconds_since(t0);
             if (!s.measured) ++mr.unmeasured;
-            if (i == kPredicted) predicted = s.step;
+            if (predicts(i)) predicted[i] = s.step;
             inlier_sum[i] += static_cast<double>(ours[i]->last_ransac().inliers.size());
             errs[i].add(s.step, motion.steps[k], centre);
             push_values(&mr, s.cumulative);

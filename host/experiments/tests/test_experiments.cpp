@@ -267,6 +267,10 @@ hx::ExperimentResult run_short(const hx::Experiment& e) {
             std::to_string(m.q().error_pct));
         EXPECT_EQ(m.unmeasured, 0u) << hx::method_name(m.method);
     }
+    // The bounds below need more digits than the table's three decimals.
+    std::cout << "[ MEASURED ] " << e.name << ", default chain, error %:";
+    for (const auto& q : r.at(hx::Method::kDefault).quantities) std::cout << ' ' << q.error_pct;
+    std::cout << '\n';
     return r;
 }
 
@@ -283,11 +287,14 @@ TEST(ShortExperiment, Rotation) {
     EXPECT_LT(err(r, hx::Method::kBoth), 0.040);  // measured 0.0323 %, +25%
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kThesis));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
-    // Pyramidal LK is better here (0.011 % against 0.032 %): not asserted the other way round.
+    // Pyramidal LK is better than that chain (0.011 % against 0.032 %).
     EXPECT_LT(err(r, hx::Method::kOpenCvLk), 0.0135);  // measured 0.0108 %, +25%
-    // The default chain: measured 0.021 %, +25%; LK's lead remains (docs/estimation.md 9.7).
-    EXPECT_LT(err(r, hx::Method::kDefault), 0.027);
-    EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kBoth));
+    // Without keyframes: measured 0.021 %, +25%, still behind LK.
+    EXPECT_LT(err(r, hx::Method::kPredicted), 0.027);
+    EXPECT_LT(err(r, hx::Method::kPredicted), err(r, hx::Method::kBoth));
+    // The default chain (keyframes): measured 0.00084 %, bound 1.25 x + 0.005.
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.0061);
+    EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));
 }
 
 TEST(ShortExperiment, Scale) {
@@ -297,7 +304,8 @@ TEST(ShortExperiment, Scale) {
     EXPECT_LT(err(r, hx::Method::kBoth), 0.121);  // measured 0.0968 %, +25%
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));
-    EXPECT_LT(err(r, hx::Method::kDefault), 0.072);  // measured 0.057 %, +25%
+    EXPECT_LT(err(r, hx::Method::kPredicted), 0.072);  // measured 0.057 %, +25%
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.0150);   // measured 0.0080 %, 1.25 x + 0.005
     EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));
 }
 
@@ -313,12 +321,17 @@ TEST(ShortExperiment, Translation) {
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kSubpixel));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvTm));
     EXPECT_LT(err(r, hx::Method::kBoth), err(r, hx::Method::kOpenCvLk));
-    // The default chain: measured 0.056 % (0.06 px of 112.5), +25%; LK measures 0.036 %.
-    EXPECT_LT(err(r, hx::Method::kDefault), 0.070);
+    // Without keyframes: measured 0.056 % (0.06 px of 112.5), +25%; LK measures 0.036 %.
+    EXPECT_LT(err(r, hx::Method::kPredicted), 0.070);
+    // The default chain (keyframes): measured 0.00096 %, bound 1.25 x + 0.005.
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.0062);
+    EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));
 }
 
 // Beyond the thesis (docs/estimation.md 9.6): the biases the previous chain had and the default
-// chain removes, and the comparison with pyramidal LK. Bounds: the measured figure + 25 %.
+// chain removes, and the comparison with pyramidal LK. Bounds: the measured figure + 25 %; for
+// the default chain's accumulated errors, which are near 0, 1.25 x the measured figure + 0.005
+// percentage points (the tables' last digit).
 namespace {
 
 // The default chain's per-frame errors are at most LK's plus 25 %: the accumulated figure
@@ -339,12 +352,16 @@ TEST(ShortExperiment, SubpixelTranslation) {
     EXPECT_NEAR(r.truth[0].total, 120.0, 1e-9);
     EXPECT_NEAR(r.truth[1].total, 36.0, 1e-9);
     // Pixel-locking: 0.75 px every frame, the parabola leaves 24 % of the y motion out (measured
-    // 24.15 %, bound 25 % below); the gradient refinement 2.60 %, LK 2.41 %: every estimator
-    // loses about 0.02 px a frame on these frames (docs/estimation.md 9.7).
+    // 24.15 %, bound 25 % below); the gradient refinement frame to frame 2.60 %, LK 2.41 %: both
+    // lose about 0.02 px a frame on these frames (docs/estimation.md 9.7). Keyframes: 0.00002 %.
     EXPECT_GT(err(r, hx::Method::kBoth, 1), 18.1);
-    EXPECT_LT(err(r, hx::Method::kDefault, 0), 0.041);  // measured 0.033 %
-    EXPECT_LT(err(r, hx::Method::kDefault, 1), 3.25);   // measured 2.60 %
-    EXPECT_LT(err(r, hx::Method::kDefault, 1), 1.25 * err(r, hx::Method::kOpenCvLk, 1));
+    EXPECT_LT(err(r, hx::Method::kPredicted, 0), 0.041);  // measured 0.033 %
+    EXPECT_LT(err(r, hx::Method::kPredicted, 1), 3.25);   // measured 2.60 %
+    EXPECT_LT(err(r, hx::Method::kPredicted, 1), 1.25 * err(r, hx::Method::kOpenCvLk, 1));
+    EXPECT_LT(err(r, hx::Method::kDefault, 0), 0.0051);  // measured 0.0000045 %
+    EXPECT_LT(err(r, hx::Method::kDefault, 1), 0.0051);  // measured 0.000015 %
+    EXPECT_LT(err(r, hx::Method::kDefault, 0), err(r, hx::Method::kOpenCvLk, 0));
+    EXPECT_LT(err(r, hx::Method::kDefault, 1), err(r, hx::Method::kOpenCvLk, 1));
     expect_step_errors_like_lk(r);
 }
 
@@ -352,16 +369,19 @@ TEST(ShortExperiment, FastRotation) {
     const hx::ExperimentResult r = run_short(hx::fast_rotation(true));
     EXPECT_NEAR(r.truth[0].total, 60.0, 1e-9);
     // The corners leave the search area: the previous chain takes edge minima as matches and
-    // under-turns (measured 0.464 %, bound 25 % below); the default chain 0.002 %, LK 0.027 %.
+    // under-turns (measured 0.464 %, bound 25 % below); without keyframes 0.002 %, with them
+    // (the default) 0.0018 %, LK 0.027 %.
     EXPECT_GT(err(r, hx::Method::kBoth), 0.348);
-    EXPECT_LT(err(r, hx::Method::kDefault), 0.01);  // measured 0.002 %, bound 0.01 %
+    EXPECT_LT(err(r, hx::Method::kPredicted), 0.01);  // measured 0.002 %, bound 0.01 %
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.0073);  // 1.25 x + 0.005
     EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));
     expect_step_errors_like_lk(r);
 }
 
 TEST(ShortExperiment, Zoom) {
     const hx::ExperimentResult r = run_short(hx::zoom(true));
-    EXPECT_LT(err(r, hx::Method::kDefault), 0.043);                          // measured 0.034 %
+    EXPECT_LT(err(r, hx::Method::kPredicted), 0.043);  // measured 0.034 %
+    EXPECT_LT(err(r, hx::Method::kDefault), 0.0144);   // measured 0.0075 %, 1.25 x + 0.005
     EXPECT_LT(err(r, hx::Method::kDefault), err(r, hx::Method::kOpenCvLk));  // LK 0.169 %
     expect_step_errors_like_lk(r);
 }
@@ -369,14 +389,17 @@ TEST(ShortExperiment, Zoom) {
 TEST(ShortExperiment, WanderWithNoise) {
     const hx::ExperimentResult r = run_short(hx::wander(true));
     ASSERT_EQ(r.experiment.quantities.size(), 4u);
-    // Measured: rotation 0.040 %, scale 0.018 %, x 0.124 %, y 0.211 % (LK 0.041, 0.154, 0.115,
-    // 1.098 %).
-    EXPECT_LT(err(r, hx::Method::kDefault, 0), 0.050);
-    EXPECT_LT(err(r, hx::Method::kDefault, 1), 0.023);
-    EXPECT_LT(err(r, hx::Method::kDefault, 2), 0.155);
-    EXPECT_LT(err(r, hx::Method::kDefault, 3), 0.264);
-    EXPECT_LT(err(r, hx::Method::kDefault, 1), err(r, hx::Method::kOpenCvLk, 1));
-    EXPECT_LT(err(r, hx::Method::kDefault, 3), err(r, hx::Method::kOpenCvLk, 3));
+    // Measured without keyframes: rotation 0.040 %, scale 0.018 %, x 0.124 %, y 0.211 % (LK
+    // 0.041, 0.154, 0.115, 1.098 %); with them (the default) 0.00007, 0.0036, 0.0083, 0.0245 %.
+    EXPECT_LT(err(r, hx::Method::kPredicted, 0), 0.050);
+    EXPECT_LT(err(r, hx::Method::kPredicted, 1), 0.023);
+    EXPECT_LT(err(r, hx::Method::kPredicted, 2), 0.155);
+    EXPECT_LT(err(r, hx::Method::kPredicted, 3), 0.264);
+    const double bound[] = {0.0051, 0.0095, 0.0154, 0.0357};
+    for (std::size_t q = 0; q < 4; ++q) {
+        EXPECT_LT(err(r, hx::Method::kDefault, q), bound[q]) << q;
+        EXPECT_LT(err(r, hx::Method::kDefault, q), err(r, hx::Method::kOpenCvLk, q)) << q;
+    }
     expect_step_errors_like_lk(r);
 }
 
@@ -384,18 +407,21 @@ TEST(ShortExperiment, WanderWithNoise) {
 TEST(ShortExperiment, OtherPhotograph) {
     const std::vector<hx::Experiment> es = hx::photo_experiments("graf1.png", true);
     ASSERT_EQ(es.size(), 4u);
-    // Measured (default / LK): sub-pixel x 0.023 / 0.021 %, y 1.381 / 1.339 %; fast rotation
-    // 0.027 / 0.505 %; zoom 0.009 / 0.078 %; wander rotation 0.053 / 0.172 %, scale 0.329 /
-    // 1.212 %, x 0.228 / 0.750 %, y 0.196 / 0.869 %.
+    // Measured (without keyframes / LK): sub-pixel x 0.023 / 0.021 %, y 1.381 / 1.339 %; fast
+    // rotation 0.027 / 0.505 %; zoom 0.009 / 0.078 %; wander rotation 0.053 / 0.172 %, scale
+    // 0.329 / 1.212 %, x 0.228 / 0.750 %, y 0.196 / 0.869 %. With keyframes (the default):
+    // 0.0002, 0.0015; 0.0016; 0.0108; 0.0111, 0.0083, 0.0461, 0.0071 %.
     const std::vector<std::vector<double>> bound{
         {0.029, 1.73}, {0.034}, {0.012}, {0.067, 0.412, 0.285, 0.245}};
+    const std::vector<std::vector<double>> key_bound{
+        {0.0053, 0.0069}, {0.0070}, {0.0185}, {0.0189, 0.0154, 0.0627, 0.0139}};
     for (std::size_t i = 0; i < es.size(); ++i) {
         const hx::ExperimentResult r = run_short(es[i]);
-        for (std::size_t q = 0; q < bound[i].size(); ++q)
-            EXPECT_LT(err(r, hx::Method::kDefault, q), bound[i][q]) << es[i].name << " " << q;
-        if (i > 0)
-            for (std::size_t q = 0; q < bound[i].size(); ++q)
-                EXPECT_LT(err(r, hx::Method::kDefault, q), err(r, hx::Method::kOpenCvLk, q))
-                    << es[i].name << " " << q;
+        for (std::size_t q = 0; q < bound[i].size(); ++q) {
+            EXPECT_LT(err(r, hx::Method::kPredicted, q), bound[i][q]) << es[i].name << " " << q;
+            EXPECT_LT(err(r, hx::Method::kDefault, q), key_bound[i][q]) << es[i].name << " " << q;
+            EXPECT_LT(err(r, hx::Method::kDefault, q), err(r, hx::Method::kOpenCvLk, q))
+                << es[i].name << " " << q;
+        }
     }
 }

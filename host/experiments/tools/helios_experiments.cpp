@@ -43,6 +43,18 @@ int main(int argc, char** argv) {
                    "inlier threshold in pixels, ours and OpenCV's alike")
         ->check(CLI::PositiveNumber);
     app.add_option("--csv", csv_dir, "write each experiment's curves to DIR/<name>.csv");
+    std::string photo;
+    app.add_option("--photo", photo, "with photos: only this one of them (e.g. graf1.png)");
+    helios::sw::KeyframeConfig key;
+    app.add_option("--keyframe-fraction", key.renew_fraction,
+                   "the default chain's keyframe: renewed below this fraction of its features")
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--keyframe-rotation", key.max_rotation,
+                   "the default chain's keyframe: renewed past this turn (rad)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--keyframe-scale", key.max_log_scale,
+                   "the default chain's keyframe: renewed past this |ln scale|")
+        ->check(CLI::PositiveNumber);
     CLI11_PARSE(app, argc, argv);
 
     const auto want = [&](const char* group, const char* one) {
@@ -60,7 +72,8 @@ int main(int argc, char** argv) {
     if (want("new", "wander")) exps.push_back(wander(shortened));
     if (only == "all" || only == "photos")
         for (const std::string& p : extra_photographs())
-            for (Experiment& e : photo_experiments(p, shortened)) exps.push_back(std::move(e));
+            if (photo.empty() || p == photo)
+                for (Experiment& e : photo_experiments(p, shortened)) exps.push_back(std::move(e));
     if (!source.empty())
         for (Experiment& e : exps)
             if (e.source == "aloeL.jpg") e.source = source;
@@ -68,6 +81,7 @@ int main(int argc, char** argv) {
     RunConfig cfg;
     cfg.front.harris_threshold = static_cast<uint16_t>(threshold);
     cfg.inlier_threshold = ransac_threshold;
+    cfg.keyframe = key;
     std::cout << "Harris threshold " << threshold << ", NMS on, RANSAC threshold "
               << cfg.inlier_threshold << " px (ours and OpenCV)\n\n";
     std::map<std::string, cv::Mat> images;

@@ -13,24 +13,26 @@
 #include "helios/experiments/metrics.hpp"
 #include "helios/experiments/motion.hpp"
 #include "helios/experiments/pipelines.hpp"
+#include "helios/sw/estimation/hover.hpp"
 #include "helios/sw/estimation/ransac.hpp"
 
 namespace helios::experiments {
 
 enum class Method {
-    kThesis,    // ours, integer matches, the best pair's exact solution (the thesis)
-    kSubpixel,  // ours + parabola sub-pixel from the SSD neighbours
-    kLsq,       // ours + least squares over the inliers
-    kBoth,      // ours + parabola + least squares (the library's default before section 2.3)
-    kGradient,  // ours + edge minima left out + gradient refinement on the pixels + LS
-    kDefault,   // kGradient + predicted search areas (the library's and the firmware's default)
-    kOpenCvTm,  // OpenCV Harris + matchTemplate + estimateAffinePartial2D
-    kOpenCvLk,  // OpenCV Harris + pyramidal Lucas-Kanade + estimateAffinePartial2D
+    kThesis,     // ours, integer matches, the best pair's exact solution (the thesis)
+    kSubpixel,   // ours + parabola sub-pixel from the SSD neighbours
+    kLsq,        // ours + least squares over the inliers
+    kBoth,       // ours + parabola + least squares (the library's default before section 2.3)
+    kGradient,   // ours + edge minima left out + gradient refinement on the pixels + LS
+    kPredicted,  // kGradient + predicted search areas
+    kDefault,    // kPredicted + keyframes (the library's and the firmware's default)
+    kOpenCvTm,   // OpenCV Harris + matchTemplate + estimateAffinePartial2D
+    kOpenCvLk,   // OpenCV Harris + pyramidal Lucas-Kanade + estimateAffinePartial2D
 };
-inline constexpr std::size_t kMethods = 8;
+inline constexpr std::size_t kMethods = 9;
 inline constexpr std::array<Method, kMethods> kAllMethods{
-    Method::kThesis,   Method::kSubpixel, Method::kLsq,      Method::kBoth,
-    Method::kGradient, Method::kDefault,  Method::kOpenCvTm, Method::kOpenCvLk};
+    Method::kThesis,    Method::kSubpixel, Method::kLsq,      Method::kBoth,    Method::kGradient,
+    Method::kPredicted, Method::kDefault,  Method::kOpenCvTm, Method::kOpenCvLk};
 std::string_view method_name(Method m);
 
 struct RunConfig {
@@ -41,6 +43,7 @@ struct RunConfig {
     // SSD surfaces that 2 px lets into the least-squares fit (section 9 has both).
     double inlier_threshold = 1.0;
     sw::RansacConfig ransac;       // inlier_threshold and the refinements are set per method
+    sw::KeyframeConfig keyframe;   // enable is set per method (the default only)
     OpenCvEstimatorConfig opencv;  // ransac_threshold is set from inlier_threshold
     uint64_t noise_seed = 0x4e4f495345ull;  // "NOISE": frame k's noise is seeded noise_seed + k
 };
