@@ -9,5 +9,5 @@ target_link_libraries(helios_sw_system PUBLIC helios_formats helios_sw_color hel
 # The loop against a scripted device: what it configures, the mode rule, the packets, the
 # comparison of two records.
 add_executable(test_sw_system tests/test_firmware.cpp)
-target_link_libraries(test_sw_system PRIVATE helios_sw_system GTest::gtest_main)
+target_link_libraries(test_sw_system PRIVATE helios_sw_system helios_sw_testing GTest::gtest_main)
 gtest_discover_tests(test_sw_system PROPERTIES LABELS sw)

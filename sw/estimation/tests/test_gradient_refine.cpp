@@ -15,6 +15,7 @@
 #include "helios/sw/estimation/hover.hpp"
 #include "helios/sw/estimation/ransac.hpp"
 #include "helios/sw/estimation/search_prediction.hpp"
+#include "helios_sw_test/tm_records.hpp"
 
 namespace sw = helios::sw;
 
@@ -118,15 +119,8 @@ TEST(DefaultChain, EdgeMinimaAreLeftOutAndInliersRefined) {
     std::vector<helios::formats::tm::Pair> recs;
     for (int y = 20; y < 100; y += 8)
         for (int x = 20; x < 140; x += 8) {
-            helios::formats::tm::Pair p;
-            p.x = static_cast<uint32_t>(x);
-            p.y = static_cast<uint32_t>(y);
-            const sw::Point2 q = truth.apply({double(x), double(y)});
-            p.x2 = static_cast<uint32_t>(std::lround(q.x));
-            p.y2 = static_cast<uint32_t>(std::lround(q.y));
-            p.nbr_valid = helios::formats::tm::kNbrAll;
-            p.ssd_nbr = {100, 100, 100, 100};
-            recs.push_back(p);
+            recs.push_back(
+                helios_sw_test::interior_record(x, y, truth.apply({double(x), double(y)})));
         }
     const std::size_t good = recs.size();
     // As many edge minima, all pulled 6 px left (a search area too short for the motion).
@@ -192,14 +186,7 @@ std::vector<helios::formats::tm::Pair> grid_records(int w, int h, const sw::Simi
         for (int x = 16; x < w - 16; x += 8) {
             const sw::Point2 q = step.apply({double(x), double(y)});
             if (q.x < 8 || q.y < 8 || q.x > w - 9 || q.y > h - 9) continue;
-            helios::formats::tm::Pair p;
-            p.x = static_cast<uint32_t>(x);
-            p.y = static_cast<uint32_t>(y);
-            p.x2 = static_cast<uint32_t>(std::lround(q.x));
-            p.y2 = static_cast<uint32_t>(std::lround(q.y));
-            p.nbr_valid = helios::formats::tm::kNbrAll;
-            p.ssd_nbr = {100, 100, 100, 100};
-            recs.push_back(p);
+            recs.push_back(helios_sw_test::interior_record(x, y, q));
         }
     return recs;
 }

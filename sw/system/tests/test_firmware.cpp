@@ -10,6 +10,7 @@
 #include "helios/sw/link/packet.hpp"
 #include "helios/sw/system/compare.hpp"
 #include "helios/sw/system/firmware.hpp"
+#include "helios_sw_test/tm_records.hpp"
 
 namespace {
 
@@ -49,16 +50,8 @@ PairList pairs_of(const Similarity& s) {
     PairList l;
     for (int y = 20; y < 220; y += 20)
         for (int x = 20; x < 300; x += 20) {
-            const Point2 q = s.apply({static_cast<double>(x), static_cast<double>(y)});
-            Pair p;
-            p.x = static_cast<uint32_t>(x);
-            p.y = static_cast<uint32_t>(y);
-            p.x2 = static_cast<uint32_t>(std::lround(q.x));
-            p.y2 = static_cast<uint32_t>(std::lround(q.y));
-            // Every neighbour a valid window with the same SSD: a minimum inside the area.
-            p.nbr_valid = helios::formats::tm::kNbrAll;
-            p.ssd_nbr = {100, 100, 100, 100};
-            l.pairs.push_back(p);
+            l.pairs.push_back(helios_sw_test::interior_record(
+                x, y, s.apply({static_cast<double>(x), static_cast<double>(y)})));
         }
     return l;
 }
