@@ -166,12 +166,13 @@ TEST_F(HeliosRun, BuiltInHoverScenarioWritesEveryOutput) {
         EXPECT_TRUE(s.contains(k)) << k;
     EXPECT_TRUE(s["cycles_per_frame"].is_null()) << "a model takes no cycles";
     EXPECT_EQ(s["error"]["per_frame"]["frames_without_estimate"], 0);
-    // Measured on this scenario (docs/run.md): 0.7 deg and 1.1 px of accumulated error after
-    // 89 steps, 0.01 deg and 0.1 px per step; bounds with a margin of about 1.5.
-    EXPECT_LT(std::abs(s["error"]["rotation_deg"].get<double>()), 1.0);
-    EXPECT_LT(s["error"]["centre_px"].get<double>(), 2.0);
-    EXPECT_LT(s["error"]["per_frame"]["theta_deg"]["mean"].get<double>(), 0.02);
-    EXPECT_LT(s["error"]["per_frame"]["centre_px"]["mean"].get<double>(), 0.2);
+    // Measured on this scenario (docs/run.md): 0.0007 deg and 0.0009 px of accumulated error
+    // after 89 steps (keyframes), 0.0020 deg and 0.0061 px per step (mean); bounds 1.25 times
+    // the measured figure plus 0.001.
+    EXPECT_LT(std::abs(s["error"]["rotation_deg"].get<double>()), 0.0020);
+    EXPECT_LT(s["error"]["centre_px"].get<double>(), 0.0021);
+    EXPECT_LT(s["error"]["per_frame"]["theta_deg"]["mean"].get<double>(), 0.0035);
+    EXPECT_LT(s["error"]["per_frame"]["centre_px"]["mean"].get<double>(), 0.0086);
     EXPECT_GT(s["per_frame"]["pairs"]["min"].get<double>(), 100);
     // One 19-byte packet per frame, as sent and looped back.
     EXPECT_EQ(fs::file_size(out / "setpoints.bin"), 90u * 19u);
