@@ -97,7 +97,7 @@ localparam integer TM_PE_META_X_LSB = 28;
 localparam integer TM_PE_META_X_W = 10;
 
 // Inside tm_core: the dispatcher's SRAM read tag
-localparam integer TM_TAG_W = 14;
+localparam integer TM_TAG_W = 16;
 localparam integer TM_TAG_WORD_LSB = 0;
 localparam integer TM_TAG_WORD_W = 4;
 localparam integer TM_TAG_ROW_LSB = 4;
@@ -108,6 +108,8 @@ localparam integer TM_TAG_PE_LSB = 10;
 localparam integer TM_TAG_PE_W = 3;
 localparam integer TM_TAG_LAST_LSB = 13;
 localparam integer TM_TAG_LAST_W = 1;
+localparam integer TM_TAG_OFF_LSB = 14;
+localparam integer TM_TAG_OFF_W = 2;
 
 // Camera pixel RGB565 {R, G, B}; rgb565_to_hsv output {V, S, H} (docs/color.md)
 localparam integer RGB565_W = 16;

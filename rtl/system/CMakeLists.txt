@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
-# The system top (docs/system.md): the thesis's 640x480 build with P = 4, SRAM latency 3, the
-# two target colors and a four-slot image ring; its extremes of colors and FIFOs linted.
+# The system top (docs/system.md): the thesis's 640x480 build with P = 3 (one PE each squaring
+# with DSP48s, a block-RAM table and LUTs, docs/tm.md), SRAM latency 3, the two target colors and
+# a four-slot image ring; its extremes of colors and FIFOs linted.
 helios_core(helios_top DIRS system color harris tm pq common MODEL Vhelios_top)
 helios_core(helios_top DIRS system color harris tm pq common
-    PARAMS P=1 COLORS=8 PQ_N=64 LIST_FIFO_LOG2=7 STREAK_FIFO_LOG2=2 UART_FIFO_LOG2=2)
+    PARAMS P=1 SQ_ROM=0 COLORS=8 PQ_N=64 LIST_FIFO_LOG2=7 STREAK_FIFO_LOG2=2 UART_FIFO_LOG2=2)

@@ -10,7 +10,7 @@
 module helios_regs #(
   parameter integer MAX_W    = 640, // build maxima and sizes, read back in BUILD and MAX_SIZE
   parameter integer MAX_H    = 480,
-  parameter integer P        = 4,
+  parameter integer P        = 3,
   parameter integer COLORS   = 2,   // color boxes that exist (1..8); the others are unmapped
   parameter integer PQ_N     = 20,
   parameter integer SRAM_LAT = 3

@@ -15,11 +15,13 @@
 module helios_top #(
   parameter integer MAX_W              = 640, // largest frame, 8..1024 x 8..480 (the pair banks
   parameter integer MAX_H              = 480, //   live above the image ring's 512 rows)
-  parameter integer P                  = 4,   // template-matcher processing elements, 1..8
+  parameter integer P                  = 3,   // template-matcher processing elements, 1..8
+  parameter integer SQ_DSP             = 1,   // of them squaring with DSP48s (docs/tm.md section 6)
+  parameter integer SQ_ROM             = 1,   // ... with block-RAM tables; the rest with LUTs
   parameter integer SRAM_LAT           = 3,   // SRAM read latency, 1..8
   parameter integer COLORS             = 2,   // color boxes of the color path, 1..8
   parameter integer PQ_N               = 20,  // priority-queue depth, 1..64
-  parameter integer FEAT_FIFO_LOG2     = 12,  // matcher feature FIFO (4096 holds a frame's)
+  parameter integer FEAT_FIFO_LOG2     = 13,  // matcher feature FIFO (8192 hold a frame's, waiting for its search image)
   parameter integer LIST_FIFO_LOG2     = 6,   // LIST_DATA words
   parameter integer STREAK_FIFO_LOG2   = 10,  // STREAK_DATA records
   parameter integer UART_FIFO_LOG2     = 5    // UART byte queue, 2..5 (a setpoint packet is 19 bytes)
@@ -527,6 +529,8 @@ module helios_top #(
 
   tm_core #(
     .P             (P),
+    .SQ_DSP        (SQ_DSP),
+    .SQ_ROM        (SQ_ROM),
     .SRAM_LAT      (SRAM_LAT),
     .FEAT_FIFO_LOG2(FEAT_FIFO_LOG2),
     .MAX_W         (MAX_W),

@@ -6,11 +6,15 @@
 // manager writes frames into the SRAM ring, the SRAM controller shares the one SRAM port
 // between those writes and the dispatcher's reads, the dispatcher turns buffered features into
 // template and search-area loads for P processing elements and collects their results, and
-// each PE finds one feature's minimum-SSD window.
+// each PE finds one feature's minimum-SSD window. Where a PE's 64 squares per clock come from
+// is a resource choice (docs/tm.md section 6): the first SQ_DSP PEs use DSP48 multipliers, the
+// next SQ_ROM block-RAM tables, the rest LUT logic.
 module tm_core #(
-  parameter integer P              = 4,   // processing elements, 1..8
+  parameter integer P              = 3,   // processing elements, 1..8
+  parameter integer SQ_DSP         = 1,   // PEs squaring with DSP48 multipliers (64 each)
+  parameter integer SQ_ROM         = 1,   // PEs squaring with block-RAM tables (32 RAMs each); the rest use LUTs
   parameter integer SRAM_LAT       = 3,   // SRAM read latency in cycles, 1..8
-  parameter integer FEAT_FIFO_LOG2 = 12,  // log2 of the feature FIFO depth (4096 holds a frame's features)
+  parameter integer FEAT_FIFO_LOG2 = 13,  // log2 of the feature FIFO depth (8192 hold the frame of features that waits for its search image)
   parameter integer OUT_FIFO_LOG2  = 4,   // log2 of the output FIFO depth, 64-bit beats
   parameter integer MAX_W          = 640, // fallback image width for an illegal width_i, 8..1024
   parameter integer MAX_H          = 480, // fallback image height, 8..512
@@ -71,6 +75,9 @@ module tm_core #(
   generate
     if (P < 1 || P > 8) begin : gen_bad_p
       $error("tm_core: P must be in 1..8");
+    end
+    if (SQ_DSP < 0 || SQ_ROM < 0 || SQ_DSP + SQ_ROM > P) begin : gen_bad_sq
+      $error("tm_core: SQ_DSP and SQ_ROM must be at least 0 and add up to at most P");
     end
   endgenerate
 
@@ -166,7 +173,6 @@ module tm_core #(
 
   // Dispatcher and the PEs.
   wire [P-1:0]       pe_cfg_valid;
-  wire [1:0]         pe_cfg_off;
   wire [5:0]         pe_cfg_u_lo;
   wire [5:0]         pe_cfg_u_hi;
   wire [4:0]         pe_cfg_v_lo;
@@ -177,8 +183,8 @@ module tm_core #(
   wire [4:0]         pe_ld_row;
   wire [3:0]         pe_ld_word;
   wire [31:0]        pe_ld_data;
-  wire [P-1:0]       pe_start;
-  wire [P-1:0]       pe_idle;
+  wire               pe_ld_last;
+  wire [P-1:0]       pe_free;
   wire [P-1:0]       pe_res_valid;
   wire [P-1:0]       pe_res_ready;
   wire [P*RES_W-1:0] pe_res;
@@ -217,7 +223,6 @@ module tm_core #(
     .rd_data_i         (ret_data),
     .rd_tag_i          (ret_tag),
     .pe_cfg_valid_o    (pe_cfg_valid),
-    .pe_cfg_off_o      (pe_cfg_off),
     .pe_cfg_u_lo_o     (pe_cfg_u_lo),
     .pe_cfg_u_hi_o     (pe_cfg_u_hi),
     .pe_cfg_v_lo_o     (pe_cfg_v_lo),
@@ -228,8 +233,8 @@ module tm_core #(
     .pe_ld_row_o       (pe_ld_row),
     .pe_ld_word_o      (pe_ld_word),
     .pe_ld_data_o      (pe_ld_data),
-    .pe_start_o        (pe_start),
-    .pe_idle_i         (pe_idle),
+    .pe_ld_last_o      (pe_ld_last),
+    .pe_free_i         (pe_free),
     .pe_res_valid_i    (pe_res_valid),
     .pe_res_ready_o    (pe_res_ready),
     .pe_res_i          (pe_res),
@@ -249,11 +254,12 @@ module tm_core #(
   genvar gp;
   generate
     for (gp = 0; gp < P; gp = gp + 1) begin : gen_pe
-      tm_pe u_pe (
+      tm_pe #(
+        .SQ((gp < SQ_DSP) ? 0 : (gp < SQ_DSP + SQ_ROM) ? 1 : 2)
+      ) u_pe (
         .clk            (clk),
         .rst            (rst),
         .cfg_valid_i    (pe_cfg_valid[gp]),
-        .cfg_off_i      (pe_cfg_off),
         .cfg_u_lo_i     (pe_cfg_u_lo),
         .cfg_u_hi_i     (pe_cfg_u_hi),
         .cfg_v_lo_i     (pe_cfg_v_lo),
@@ -264,8 +270,8 @@ module tm_core #(
         .ld_row_i       (pe_ld_row),
         .ld_word_i      (pe_ld_word),
         .ld_data_i      (pe_ld_data),
-        .start_i        (pe_start[gp]),
-        .idle_o         (pe_idle[gp]),
+        .ld_last_i      (pe_ld_last),
+        .free_o         (pe_free[gp]),
         .res_valid_o    (pe_res_valid[gp]),
         .res_ready_i    (pe_res_ready[gp]),
         .res_u_o        (pe_res[RES_W*gp + TM_PE_RES_U_LSB +: TM_PE_RES_U_W]),

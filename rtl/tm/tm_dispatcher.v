@@ -10,7 +10,8 @@
 //   tm_irq        the done pulse once a frame's marker has left
 // Jobs go to the PEs round-robin and results are collected round-robin, so pairs leave in
 // feature order without any reordering buffer. While a PE computes, the SRAM port loads the
-// next one: with enough PEs the dispatcher issues a read every clock the writes leave free.
+// next job, into another PE or into the same PE's second slot: with enough PEs the dispatcher
+// issues a read every clock the writes leave free.
 module tm_dispatcher #(
   parameter integer P              = 4,  // processing elements, 1..8
   parameter integer FEAT_FIFO_LOG2 = 12, // log2 of the feature FIFO depth, 2..16
@@ -53,7 +54,6 @@ module tm_dispatcher #(
 
   // Processing elements: per-PE strobes, shared job and load buses.
   output wire [P-1:0]                 pe_cfg_valid_o,
-  output wire [1:0]                   pe_cfg_off_o,
   output wire [5:0]                   pe_cfg_u_lo_o,
   output wire [5:0]                   pe_cfg_u_hi_o,
   output wire [4:0]                   pe_cfg_v_lo_o,
@@ -64,8 +64,8 @@ module tm_dispatcher #(
   output wire [4:0]                   pe_ld_row_o,
   output wire [3:0]                   pe_ld_word_o,
   output wire [31:0]                  pe_ld_data_o,
-  output wire [P-1:0]                 pe_start_o,
-  input  wire [P-1:0]                 pe_idle_i,
+  output wire                         pe_ld_last_o,       // with a job's last word
+  input  wire [P-1:0]                 pe_free_i,          // the PE takes a job now
   input  wire [P-1:0]                 pe_res_valid_i,
   output wire [P-1:0]                 pe_res_ready_o,
   input  wire [P*TM_PE_RES_W-1:0]     pe_res_i,           // per PE, TM_PE_RES_*
@@ -190,7 +190,6 @@ module tm_dispatcher #(
     .rd_data_i     (rd_data_i),
     .rd_tag_i      (rd_tag_i),
     .pe_cfg_valid_o(pe_cfg_valid_o),
-    .pe_cfg_off_o  (pe_cfg_off_o),
     .pe_cfg_u_lo_o (pe_cfg_u_lo_o),
     .pe_cfg_u_hi_o (pe_cfg_u_hi_o),
     .pe_cfg_v_lo_o (pe_cfg_v_lo_o),
@@ -201,8 +200,8 @@ module tm_dispatcher #(
     .pe_ld_row_o   (pe_ld_row_o),
     .pe_ld_word_o  (pe_ld_word_o),
     .pe_ld_data_o  (pe_ld_data_o),
-    .pe_start_o    (pe_start_o),
-    .pe_idle_i     (pe_idle_i),
+    .pe_ld_last_o  (pe_ld_last_o),
+    .pe_free_i     (pe_free_i),
     .coll_pop_i    (coll_pop),
     .out_full_i    (out_full),
     .mark_push_o   (mark_push),

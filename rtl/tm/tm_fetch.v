@@ -8,7 +8,9 @@
 // goes to that PE. The reads follow, one per clock the SRAM port grants: the template's 2 or 3
 // words per row from the word holding x - 3, then the search words covering the valid
 // windows only (the area's x start is aligned down to a word, the thesis's 4-byte boundary).
-// Each read carries a tag (TM_TAG_*) that steers its word into the right PE on return. A
+// Each read carries a tag (TM_TAG_*) that steers its word into the right PE on return, through
+// tm_tmpl_align, which shifts the template rows to their first pixel. A PE takes a job while
+// it scans the one before (tm_pe), so with enough PEs the reads go out back to back. A
 // frame's marker leaves once every job of the frame has been collected.
 module tm_fetch #(
   parameter integer P = 4 // processing elements, 1..8
@@ -51,7 +53,6 @@ module tm_fetch #(
 
   // Processing elements: per-PE strobes, shared job and load buses.
   output wire [P-1:0]                   pe_cfg_valid_o,
-  output wire [1:0]                     pe_cfg_off_o,
   output wire [5:0]                     pe_cfg_u_lo_o,
   output wire [5:0]                     pe_cfg_u_hi_o,
   output wire [4:0]                     pe_cfg_v_lo_o,
@@ -62,8 +63,8 @@ module tm_fetch #(
   output wire [4:0]                     pe_ld_row_o,
   output wire [3:0]                     pe_ld_word_o,
   output wire [31:0]                    pe_ld_data_o,
-  output wire [P-1:0]                   pe_start_o,
-  input  wire [P-1:0]                   pe_idle_i,
+  output wire                           pe_ld_last_o,   // with a job's last word
+  input  wire [P-1:0]                   pe_free_i,      // the PE takes a job now
 
   // Collector (tm_collect).
   input  wire                           coll_pop_i,     // a job's result was collected
@@ -88,16 +89,16 @@ module tm_fetch #(
   localparam integer P_LAST_I = P - 1;
   localparam [2:0]   P_LAST   = P_LAST_I[2:0];
 
-  // The idle bits padded to eight, so the 3-bit pointer can index them for any P.
-  wire [7:0] idle8;
+  // The free bits padded to eight, so the 3-bit pointer can index them for any P.
+  wire [7:0] free8;
 
   genvar gq;
   generate
     for (gq = 0; gq < 8; gq = gq + 1) begin : gen_pad
       if (gq < P) begin : gen_real
-        assign idle8[gq] = pe_idle_i[gq];
+        assign free8[gq] = pe_free_i[gq];
       end else begin : gen_absent
-        assign idle8[gq] = 1'b0;
+        assign free8[gq] = 1'b0;
       end
     end
   endgenerate
@@ -199,7 +200,7 @@ module tm_fetch #(
         if (!ok_q) begin
           dropped_d = dropped_q + 1'b1;
           state_d   = S_HEAD;
-        end else if (rows_ready && idle8[dptr_q]) begin
+        end else if (rows_ready && free8[dptr_q]) begin
           outst_d = outst_q + 4'd1;
           row_d   = 5'd0;
           word_d  = 4'd0;
@@ -293,6 +294,7 @@ module tm_fetch #(
     tag[TM_TAG_TMPL_LSB]                  = !in_srch;
     tag[TM_TAG_ROW_LSB +: TM_TAG_ROW_W]   = row_q;
     tag[TM_TAG_WORD_LSB +: TM_TAG_WORD_W] = word_q;
+    tag[TM_TAG_OFF_LSB +: TM_TAG_OFF_W]   = in_srch ? 2'd0 : tx0[1:0];
   end
 
   // The job's tag through its PE: {x, y, sx0 + 3, sy0 + 3} (TM_PE_META_*).
@@ -315,28 +317,38 @@ module tm_fetch #(
   assign fifo_pop_o = fifo_pop;
 
   // The job goes to PE dptr as S_CALC hands it over; its words follow on the return path.
-  wire       cfg_fire = (state_q == S_CALC) && ok_q && rows_ready && idle8[dptr_q];
-  wire [2:0] ret_pe   = rd_tag_i[TM_TAG_PE_LSB +: TM_TAG_PE_W];
+  wire       cfg_fire = (state_q == S_CALC) && ok_q && rows_ready && free8[dptr_q];
+  wire       ld_valid;
+  wire [2:0] ld_pe;
+
+  tm_tmpl_align u_align (
+    .clk       (clk),
+    .rst       (rst),
+    .rd_valid_i(rd_valid_i),
+    .rd_data_i (rd_data_i),
+    .rd_tag_i  (rd_tag_i),
+    .ld_valid_o(ld_valid),
+    .ld_pe_o   (ld_pe),
+    .ld_tmpl_o (pe_ld_tmpl_o),
+    .ld_row_o  (pe_ld_row_o),
+    .ld_word_o (pe_ld_word_o),
+    .ld_data_o (pe_ld_data_o),
+    .ld_last_o (pe_ld_last_o)
+  );
 
   genvar gp;
   generate
     for (gp = 0; gp < P; gp = gp + 1) begin : gen_pe_strobes
       assign pe_cfg_valid_o[gp] = cfg_fire && (dptr_q == gp[2:0]);
-      assign pe_ld_valid_o[gp]  = rd_valid_i && (ret_pe == gp[2:0]);
-      assign pe_start_o[gp]     = rd_valid_i && rd_tag_i[TM_TAG_LAST_LSB] && (ret_pe == gp[2:0]);
+      assign pe_ld_valid_o[gp]  = ld_valid && (ld_pe == gp[2:0]);
     end
   endgenerate
 
-  assign pe_cfg_off_o  = tx0[1:0];
   assign pe_cfg_u_lo_o = u_lo_q;
   assign pe_cfg_u_hi_o = u_hi_q;
   assign pe_cfg_v_lo_o = v_lo_q;
   assign pe_cfg_v_hi_o = v_hi_q;
   assign pe_cfg_meta_o = meta;
-  assign pe_ld_tmpl_o  = rd_tag_i[TM_TAG_TMPL_LSB];
-  assign pe_ld_row_o   = rd_tag_i[TM_TAG_ROW_LSB +: TM_TAG_ROW_W];
-  assign pe_ld_word_o  = rd_tag_i[TM_TAG_WORD_LSB +: TM_TAG_WORD_W];
-  assign pe_ld_data_o  = rd_data_i;
   assign mark_push_o   = mark_push;
   assign dropped_o     = dropped_q;
 

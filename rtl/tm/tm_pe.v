@@ -2,35 +2,48 @@
 // SSD processing element: one 8x8 template against every 8x8 window of a 64x32 search area, keeping the minimum and its neighbours.
 `default_nettype none
 
-// docs/tm.md section 2. The search area sits in eight row banks (row r in bank r mod 8), so
-// one clock reads a whole 8-pixel column of any band of rows; the column is shifted into an
-// 8x8 window register and one complete window SSD (64 squares, an adder tree) leaves the
-// pipeline per clock. Bands are scanned top to bottom, columns left to right: 25 x 64 clocks,
-// the first 7 columns of a band only filling the window. Every window's SSD is also written
-// to a small RAM, so the four neighbours of the minimum (for sub-pixel fitting) are four reads
-// once the scan is over, instead of a second pass.
-module tm_pe (
+// docs/tm.md sections 2 and 5. Two job slots: while one job's search area is scanned, the
+// next one's words load into the other half of the row banks, so the PE computes back to back
+// and a job costs its scan only: 25 bands x 58 clocks = 1450.
+//
+// The search area sits in eight row banks (row r in bank r mod 8, each bank holding both
+// slots), so one clock reads a 32-bit word of every row of a band. The 8x8 window register
+// keeps one row per bank; a band starts by loading two whole words per row (columns 0..7,
+// two clocks) and then takes one column per clock, so a complete window leaves the register on
+// 57 of the band's 58 clocks. Because register row b is bank b, window row i sits in register
+// row (v + i) mod 8 in band v: the template is rotated by one row per band instead of the
+// search data (a shift, where the data would need an 8:1 multiplexer per bit).
+//
+// Each window's 64 differences are squared (tm_sq_pair, the resource choice of SQ) and summed
+// by a six-level adder tree with a register per level, which keeps every addition on its own
+// carry chain. The minimum is tracked on the fly, strictly smaller winning so ties keep the
+// first window in (v, u) order, and so are its four neighbours: left is the window before it,
+// right the one after, up comes from a one-band line buffer of SSDs and down passes 58 clocks
+// later; no second pass over the SSDs is needed.
+module tm_pe #(
+  parameter integer SQ = 0 // squarer kind (tm_sq_pair KIND): 0 DSP48, 1 block-RAM table, 2 LUT logic
+) (
   input  wire                        clk,
   input  wire                        rst,
 
-  // Job set-up, accepted only while idle_o.
+  // Job set-up, accepted only while free_o.
   input  wire                        cfg_valid_i,
-  input  wire [1:0]                  cfg_off_i,       // template's first pixel is this byte of its first word
   input  wire [5:0]                  cfg_u_lo_i,      // valid windows u_lo..u_hi (0..56), v_lo..v_hi (0..24)
   input  wire [5:0]                  cfg_u_hi_i,
   input  wire [4:0]                  cfg_v_lo_i,
   input  wire [4:0]                  cfg_v_hi_i,
   input  wire [TM_PE_META_W-1:0]     cfg_meta_i,      // the dispatcher's tag, returned with the result
 
-  // Words of the job's template (rows 0..7, words 0..2) and search area (rows 0..31, words 0..15).
+  // Words of the job last accepted: template rows 0..7, aligned halves 0..1 (byte j of the row
+  // is template column j); search area rows 0..31, words 0..15.
   input  wire                        ld_valid_i,
   input  wire                        ld_tmpl_i,
   input  wire [4:0]                  ld_row_i,
   input  wire [3:0]                  ld_word_i,
   input  wire [31:0]                 ld_data_i,
-  input  wire                        start_i,         // all words are in: scan
+  input  wire                        ld_last_i,       // with the job's last word
 
-  output wire                        idle_o,
+  output wire                        free_o,          // a job may be accepted now
   output wire                        res_valid_o,
   input  wire                        res_ready_i,
   output wire [TM_PE_RES_U_W-1:0]    res_u_o,
@@ -38,295 +51,414 @@ module tm_pe (
   output wire [TM_PE_RES_SSD_W-1:0]  res_ssd_o,
   output wire [TM_PE_RES_NBR_W-1:0]  res_nbr_o,       // {left, right, up, down} (TM_PE_NBR_*), 0 where not valid
   output wire [TM_PE_RES_NBRV_W-1:0] res_nbr_valid_o, // bit 0 left, 1 right, 2 up, 3 down
-  output wire [TM_PE_META_W-1:0]     res_meta_o
+  output wire [TM_PE_RES_META_W-1:0] res_meta_o
 );
 
   `include "helios_formats.vh"
 
-  localparam integer META_W = TM_PE_META_W; // opaque here: carried from the job to its result
+  generate
+    if (SQ < 0 || SQ > 2) begin : gen_bad_sq
+      $error("tm_pe: SQ must be 0 (DSP48), 1 (block-RAM table) or 2 (LUT logic)");
+    end
+  endgenerate
 
-  localparam [2:0] S_IDLE  = 3'd0; // free for a job
-  localparam [2:0] S_LOAD  = 3'd1; // configured, words arriving
-  localparam [2:0] S_SCAN  = 3'd2; // reading columns
-  localparam [2:0] S_DRAIN = 3'd3; // last windows in the SSD pipeline
-  localparam [2:0] S_NBR   = 3'd4; // reading the minimum's neighbours
-  localparam [2:0] S_DONE  = 3'd5; // result waiting to be taken
+  localparam integer META_W = TM_PE_META_W;   // opaque here: carried from the job to its result
+  localparam integer CFG_W  = 22 + META_W;    // {u_lo, u_hi, v_lo, v_hi, meta}
+  localparam integer RES_W  = TM_PE_RES_W;
+  localparam [4:0]   LAST_BAND = 5'd24;
+  localparam [5:0]   LAST_K    = 6'd57;       // clocks 0, 1 load columns 0..7; clock k >= 1 completes window k - 1
 
-  reg [2:0]        state_q, state_d;
-  reg [5:0]        col_q, col_d;
-  reg [4:0]        band_q, band_d;
-  reg [2:0]        nbr_q, nbr_d;
-  reg [1:0]        off_q;
-  reg [5:0]        u_lo_q, u_hi_q;
-  reg [4:0]        v_lo_q, v_hi_q;
-  reg [META_W-1:0] meta_q;
-  reg [95:0]       tmpl_q [0:7];
+  // Pipeline tag, from the scan counters to the tracker.
+  localparam integer TG_V      = 0;   // 5 bits: band
+  localparam integer TG_U      = 5;   // 6 bits: window column (k - 1)
+  localparam integer TG_VALID  = 11;  // a scan clock
+  localparam integer TG_WIN    = 12;  // a window completes (k >= 1)
+  localparam integer TG_IN     = 13;  // ... and it is one of the job's valid windows
+  localparam integer TG_BFIRST = 14;  // the band's first clock (k = 0)
+  localparam integer TG_JFIRST = 15;  // the job's first clock
+  localparam integer TG_JLAST  = 16;  // the job's last clock (itself a window)
+  localparam integer TG_W      = 17;
 
-  // SSD pipeline valid bits: p0 bank data, p1 window, p2 squares, p3 row sums, p4 SSD.
-  reg        p0_q, p1_q, p2_q, p3_q, p4_q;
-  reg [5:0]  p0_c_q;
-  reg [4:0]  p0_v_q;
-  reg [5:0]  p1_u_q, p2_u_q, p3_u_q, p4_u_q;
-  reg [4:0]  p1_v_q, p2_v_q, p3_v_q, p4_v_q;
-  reg        p1_in_q, p2_in_q, p3_in_q, p4_in_q;
+  // ---- Job slots ---------------------------------------------------------------------------
+  reg              job_q;        // a job accepted and not yet scanning
+  reg              loaded_q;     // its last word has arrived
+  reg              ld_slot_q;    // its half of the banks
+  reg              copy_pend_q;  // a scan began and its template is not yet in the rotator
+  reg [CFG_W-1:0]  cfg_wait_q;   // the waiting job's set-up
+  reg [CFG_W-1:0]  cfg_scan_q;   // the scanning job's
+  reg [CFG_W-1:0]  cfg_trk_q;    // the job whose windows the tracker sees
+  reg [31:0]       tmpl_load_q [0:15]; // the waiting job's template, row i half h at 2i + h
 
-  reg [63:0]      win_q [0:7];     // window row i; byte j is window column j
-  reg [64*16-1:0] sq_q;
-  reg [8*19-1:0]  row_sum_q;
-  reg [21:0]      ssd_q;
+  reg              scan_q;
+  reg              sc_slot_q;
+  reg [4:0]        band_q;
+  reg [5:0]        k_q;
+  reg [1:0]        in_pipe_q;    // jobs scanning or draining, result not yet queued
+  reg [1:0]        held_q;       // results queued
 
-  reg        have_best_q, have_best_d;
-  reg [21:0] best_q, best_d;
-  reg [5:0]  best_u_q, best_u_d;
-  reg [4:0]  best_v_q, best_v_d;
-  reg [87:0] nbr_ssd_q;
-
-  wire scanning = (state_q == S_SCAN);
-  wire last_col = (col_q == 6'd63) && (band_q == 5'd24);
-
-  always @(*) begin
-    state_d = state_q;
-    col_d   = col_q;
-    band_d  = band_q;
-    nbr_d   = nbr_q;
-    case (state_q)
-      S_IDLE: if (cfg_valid_i) state_d = S_LOAD;
-      S_LOAD: if (start_i) begin
-        state_d = S_SCAN;
-        col_d   = 6'd0;
-        band_d  = 5'd0;
-      end
-      S_SCAN: begin
-        col_d = col_q + 6'd1;
-        if (col_q == 6'd63) band_d = band_q + 5'd1;
-        if (last_col) state_d = S_DRAIN;
-      end
-      S_DRAIN: if (!p0_q && !p1_q && !p2_q && !p3_q && !p4_q) begin
-        state_d = S_NBR;
-        nbr_d   = 3'd0;
-      end
-      S_NBR: begin
-        nbr_d = nbr_q + 3'd1;
-        if (nbr_q == 3'd4) state_d = S_DONE;
-      end
-      S_DONE: if (res_ready_i) state_d = S_IDLE;
-      default: state_d = S_IDLE;
-    endcase
-  end
+  wire             a_last   = scan_q && (band_q == LAST_BAND) && (k_q == LAST_K);
+  // A new scan needs a loaded job, the scanner, and room for its result: the queue holds two,
+  // counting the job still draining.
+  wire             start    = job_q && loaded_q && (!scan_q || a_last) &&
+                              ({1'b0, in_pipe_q} + {1'b0, held_q} < 3'd2);
+  wire             push;         // the tracker queues a result
+  wire             pop      = res_ready_i && (held_q != 2'd0);
+  wire             copy_now;     // the scanned job's template enters the rotator
 
   always @(posedge clk) begin
     if (rst) begin
-      state_q <= S_IDLE;
-      col_q   <= 6'd0;
-      band_q  <= 5'd0;
-      nbr_q   <= 3'd0;
-      p0_q    <= 1'b0;
-      p1_q    <= 1'b0;
-      p2_q    <= 1'b0;
-      p3_q    <= 1'b0;
-      p4_q    <= 1'b0;
-      have_best_q <= 1'b0;
+      job_q       <= 1'b0;
+      loaded_q    <= 1'b0;
+      ld_slot_q   <= 1'b0;
+      copy_pend_q <= 1'b0;
+      scan_q      <= 1'b0;
+      sc_slot_q   <= 1'b0;
+      band_q      <= 5'd0;
+      k_q         <= 6'd0;
+      in_pipe_q   <= 2'd0;
     end else begin
-      state_q <= state_d;
-      col_q   <= col_d;
-      band_q  <= band_d;
-      nbr_q   <= nbr_d;
-      p0_q    <= scanning;
-      p1_q    <= p0_q && (p0_c_q >= 6'd7);
-      p2_q    <= p1_q;
-      p3_q    <= p2_q;
-      p4_q    <= p3_q;
-      have_best_q <= have_best_d;
+      if (cfg_valid_i) begin
+        job_q     <= 1'b1;
+        loaded_q  <= 1'b0;
+        ld_slot_q <= ~ld_slot_q;
+      end
+      if (ld_valid_i && ld_last_i) loaded_q <= 1'b1;
+      if (copy_now) copy_pend_q <= 1'b0;
+      if (start) begin
+        job_q       <= 1'b0;
+        copy_pend_q <= 1'b1;
+        scan_q      <= 1'b1;
+        sc_slot_q   <= ld_slot_q;
+        band_q      <= 5'd0;
+        k_q         <= 6'd0;
+      end else if (a_last) begin
+        scan_q <= 1'b0;
+      end else if (scan_q) begin
+        k_q <= (k_q == LAST_K) ? 6'd0 : k_q + 6'd1;
+        if (k_q == LAST_K) band_q <= band_q + 5'd1;
+      end
+      in_pipe_q <= in_pipe_q + {1'b0, start} - {1'b0, push};
     end
   end
 
-  // Job registers, written while the PE is idle, held through the job.
+  // Set-up registers: written as the job is accepted, passed on as it starts and as its first
+  // clock reaches the tracker (each copy outlives the job's windows in the stage that uses it).
   always @(posedge clk) begin
-    if (state_q == S_IDLE && cfg_valid_i) begin
-      off_q  <= cfg_off_i;
-      u_lo_q <= cfg_u_lo_i;
-      u_hi_q <= cfg_u_hi_i;
-      v_lo_q <= cfg_v_lo_i;
-      v_hi_q <= cfg_v_hi_i;
-      meta_q <= cfg_meta_i;
-    end
-    if (ld_valid_i && ld_tmpl_i) begin
-      case (ld_word_i[1:0])
-        2'd0:    tmpl_q[ld_row_i[2:0]][31:0]  <= ld_data_i;
-        2'd1:    tmpl_q[ld_row_i[2:0]][63:32] <= ld_data_i;
-        default: tmpl_q[ld_row_i[2:0]][95:64] <= ld_data_i;
-      endcase
-    end
+    if (cfg_valid_i) cfg_wait_q <= {cfg_u_lo_i, cfg_u_hi_i, cfg_v_lo_i, cfg_v_hi_i, cfg_meta_i};
+    if (start) cfg_scan_q <= cfg_wait_q;
+    if (ld_valid_i && ld_tmpl_i) tmpl_load_q[{ld_row_i[2:0], ld_word_i[0]}] <= ld_data_i;
   end
 
-  // Search-area row banks. Bank b holds rows b, b+8, b+16, b+24; in band v it serves the row
-  // r = v + ((b - v) mod 8), which is window row (b - v) mod 8.
+  wire [5:0] sc_u_lo = cfg_scan_q[META_W+16 +: 6];
+  wire [5:0] sc_u_hi = cfg_scan_q[META_W+10 +: 6];
+  wire [4:0] sc_v_lo = cfg_scan_q[META_W+5 +: 5];
+  wire [4:0] sc_v_hi = cfg_scan_q[META_W +: 5];
+
+  // ---- Stage A: scan counters and bank addresses --------------------------------------------
+  // Clock k of a band reads word k (k < 2) or the word of column k + 6.
+  wire [5:0] col    = k_q + 6'd6;
+  wire [3:0] a_word = (k_q < 6'd2) ? k_q[3:0] : col[5:2];
+  wire [5:0] a_u    = k_q - 6'd1;
+  wire       a_win  = (k_q != 6'd0);
+
+  reg [TG_W-1:0] a_tag;
+  always @(*) begin
+    a_tag                 = {TG_W{1'b0}};
+    a_tag[TG_V +: 5]      = band_q;
+    a_tag[TG_U +: 6]      = a_u;
+    a_tag[TG_VALID]       = scan_q;
+    a_tag[TG_WIN]         = scan_q && a_win;
+    a_tag[TG_IN]          = scan_q && a_win && (a_u >= sc_u_lo) && (a_u <= sc_u_hi) &&
+                            (band_q >= sc_v_lo) && (band_q <= sc_v_hi);
+    a_tag[TG_BFIRST]      = scan_q && (k_q == 6'd0);
+    a_tag[TG_JFIRST]      = scan_q && (k_q == 6'd0) && (band_q == 5'd0);
+    a_tag[TG_JLAST]       = a_last;
+  end
+
+  // Bank b holds rows b, b+8, b+16, b+24 of both slots; in band v it serves row
+  // v + ((b - v) mod 8).
   wire [255:0] bank_data;
 
   genvar gb;
   generate
     for (gb = 0; gb < 8; gb = gb + 1) begin : gen_bank
-      wire [2:0] rel      = gb[2:0] - band_q[2:0];
-      wire [4:0] row      = band_q + {2'b00, rel};
+      wire [2:0] rel = gb[2:0] - band_q[2:0];
+      wire [4:0] row = band_q + {2'b00, rel};
+      wire       we  = ld_valid_i && !ld_tmpl_i && (ld_row_i[2:0] == gb[2:0]);
       wire       unused_row = ^row[2:0];
-      wire       we       = ld_valid_i && !ld_tmpl_i && (ld_row_i[2:0] == gb[2:0]);
 
       sdp_ram #(
         .DATA_W(32),
-        .DEPTH (64),
-        .ADDR_W(6)
+        .DEPTH (128),
+        .ADDR_W(7)
       ) u_bank (
         .clk      (clk),
         .wr_en_i  (we),
-        .wr_addr_i({ld_row_i[4:3], ld_word_i}),
+        .wr_addr_i({ld_slot_q, ld_row_i[4:3], ld_word_i}),
         .wr_data_i(ld_data_i),
-        .rd_en_i  (scanning),
-        .rd_addr_i({row[4:3], col_q[5:2]}),
+        .rd_en_i  (scan_q),
+        .rd_addr_i({sc_slot_q, row[4:3], a_word}),
         .rd_data_o(bank_data[32*gb +: 32])
       );
     end
   endgenerate
 
-  // The column just read: window row i comes from bank (v + i) mod 8, byte c mod 4.
-  reg [63:0] column;
-  reg [63:0] tmpl_bytes [0:7];
-  integer    i, j;
-  reg [2:0]  bsel;
-  reg [8:0]  diff;
-  reg [7:0]  mag;
-  reg [64*16-1:0] sq_d;
-  reg [8*19-1:0]  row_sum_d;
-  reg [21:0]      ssd_d;
+  // ---- Stage B: bank words into the window register -----------------------------------------
+  reg [TG_W-1:0] b_tag_q;
+  reg            b_fill_q;     // load a whole word (k < 2)
+  reg [1:0]      b_byte_q;     // else take this byte of it
+  reg [63:0]     win_q [0:7];  // register row b = bank b; byte j is window column j
+  integer        r;
 
-  always @(*) begin
-    column = 64'd0;
-    for (i = 0; i < 8; i = i + 1) begin
-      bsel = p0_v_q[2:0] + i[2:0];
-      column[8*i +: 8] = bank_data[32*bsel + 8*p0_c_q[1:0] +: 8];
+  always @(posedge clk) begin
+    if (rst) begin
+      b_tag_q <= {TG_W{1'b0}};
+    end else begin
+      b_tag_q <= a_tag;
     end
   end
 
-  // Template bytes (row i, column j) start at byte off of the row's 12 loaded bytes.
-  always @(*) begin
-    for (i = 0; i < 8; i = i + 1) tmpl_bytes[i] = tmpl_q[i][8*off_q +: 64];
+  always @(posedge clk) begin
+    b_fill_q <= (k_q < 6'd2);
+    b_byte_q <= col[1:0];
+    for (r = 0; r < 8; r = r + 1) begin
+      if (b_fill_q) win_q[r] <= {bank_data[32*r +: 32], win_q[r][63:32]};
+      else          win_q[r] <= {bank_data[32*r + 8*b_byte_q +: 8], win_q[r][63:8]};
+    end
   end
 
-  always @(*) begin
-    sq_d      = {64*16{1'b0}};
-    row_sum_d = {8*19{1'b0}};
-    ssd_d     = 22'd0;
-    for (i = 0; i < 8; i = i + 1) begin
-      for (j = 0; j < 8; j = j + 1) begin
-        diff = {1'b0, tmpl_bytes[i][8*j +: 8]} - {1'b0, win_q[i][8*j +: 8]};
-        mag  = diff[8] ? 8'd0 - diff[7:0] : diff[7:0];
-        sq_d[16*(8*i+j) +: 16] = mag * mag;
-        row_sum_d[19*i +: 19] = row_sum_d[19*i +: 19] + {3'b000, sq_q[16*(8*i+j) +: 16]};
+  // ---- Stage C: the window against the rotated template --------------------------------------
+  reg [TG_W-1:0] c_tag_q;
+  reg [63:0]     trot_q [0:7];  // trot_q[b] is the template row that register row b meets
+  reg [8:0]      diff_q [0:63]; // T - S of register row b, column j at 8b + j
+
+  assign copy_now = c_tag_q[TG_JFIRST];
+
+  always @(posedge clk) begin
+    if (rst) begin
+      c_tag_q <= {TG_W{1'b0}};
+    end else begin
+      c_tag_q <= b_tag_q;
+    end
+  end
+
+  // The band's first clock completes no window, so the template changes there: the next job's
+  // template on its first band, else rotated by one row (bank b then holds window row
+  // (b - v) mod 8).
+  integer rt;
+  always @(posedge clk) begin
+    for (rt = 0; rt < 8; rt = rt + 1) begin
+      if (c_tag_q[TG_JFIRST]) trot_q[rt] <= {tmpl_load_q[2*rt+1], tmpl_load_q[2*rt]};
+      else if (c_tag_q[TG_BFIRST]) trot_q[rt] <= trot_q[(rt + 7) % 8];
+    end
+  end
+
+  integer rd, cd;
+  always @(posedge clk) begin
+    for (rd = 0; rd < 8; rd = rd + 1)
+      for (cd = 0; cd < 8; cd = cd + 1)
+        diff_q[8*rd+cd] <= {1'b0, trot_q[rd][8*cd +: 8]} - {1'b0, win_q[rd][8*cd +: 8]};
+  end
+
+  // ---- Stage D: squares ---------------------------------------------------------------------
+  reg  [TG_W-1:0] d_tag_q;
+  wire [TG_W-1:0] e_tag;
+  wire [15:0]     sq [0:63];
+
+  always @(posedge clk) begin
+    if (rst) begin
+      d_tag_q <= {TG_W{1'b0}};
+    end else begin
+      d_tag_q <= c_tag_q;
+    end
+  end
+
+  genvar gs;
+  generate
+    for (gs = 0; gs < 32; gs = gs + 1) begin : gen_sq
+      wire [TG_W-1:0] tag_out;
+
+      tm_sq_pair #(
+        .KIND (SQ),
+        .TAG_W(TG_W)
+      ) u_sq (
+        .clk  (clk),
+        .rst  (rst),
+        .d0_i (diff_q[2*gs]),
+        .d1_i (diff_q[2*gs+1]),
+        .tag_i(d_tag_q),
+        .sq0_o(sq[2*gs]),
+        .sq1_o(sq[2*gs+1]),
+        .tag_o(tag_out)
+      );
+
+      // Every pair delays the tag alike; the first one's copy is used.
+      if (gs == 0) begin : gen_tag
+        assign e_tag = tag_out;
+      end else begin : gen_no_tag
+        wire unused_tag = ^tag_out;
       end
-      ssd_d = ssd_d + {3'b000, row_sum_q[19*i +: 19]};
     end
-  end
+  endgenerate
 
-  // Datapath registers carry no reset: the valid bits above qualify them.
+  // ---- Adder tree: 64 squares to one SSD, a register per level -------------------------------
+  reg [16:0]     l1_q [0:31];
+  reg [17:0]     l2_q [0:15];
+  reg [18:0]     l3_q [0:7];
+  reg [19:0]     l4_q [0:3];
+  reg [20:0]     l5_q [0:1];
+  reg [21:0]     ssd_q;
+  reg [TG_W-1:0] tree_tag_q [1:6];
+  integer        n, nt;
+
   always @(posedge clk) begin
-    p0_c_q <= col_q;
-    p0_v_q <= band_q;
-    if (p0_q) begin
-      for (i = 0; i < 8; i = i + 1) win_q[i] <= {column[8*i +: 8], win_q[i][63:8]};
-    end
-    p1_u_q  <= p0_c_q - 6'd7;
-    p1_v_q  <= p0_v_q;
-    p1_in_q <= (p0_c_q - 6'd7 >= u_lo_q) && (p0_c_q - 6'd7 <= u_hi_q) &&
-               (p0_v_q >= v_lo_q) && (p0_v_q <= v_hi_q);
-    sq_q      <= sq_d;
-    p2_u_q    <= p1_u_q;
-    p2_v_q    <= p1_v_q;
-    p2_in_q   <= p1_in_q;
-    row_sum_q <= row_sum_d;
-    p3_u_q    <= p2_u_q;
-    p3_v_q    <= p2_v_q;
-    p3_in_q   <= p2_in_q;
-    ssd_q     <= ssd_d;
-    p4_u_q    <= p3_u_q;
-    p4_v_q    <= p3_v_q;
-    p4_in_q   <= p3_in_q;
-  end
-
-  // Running minimum: strictly smaller wins, so ties keep the first window in (v, u) order.
-  always @(*) begin
-    have_best_d = have_best_q;
-    best_d      = best_q;
-    best_u_d    = best_u_q;
-    best_v_d    = best_v_q;
-    if (state_q == S_LOAD) have_best_d = 1'b0;
-    if (p4_q && p4_in_q && (!have_best_q || ssd_q < best_q)) begin
-      have_best_d = 1'b1;
-      best_d      = ssd_q;
-      best_u_d    = p4_u_q;
-      best_v_d    = p4_v_q;
-    end
+    for (n = 0; n < 32; n = n + 1) l1_q[n] <= {1'b0, sq[2*n]} + {1'b0, sq[2*n+1]};
+    for (n = 0; n < 16; n = n + 1) l2_q[n] <= {1'b0, l1_q[2*n]} + {1'b0, l1_q[2*n+1]};
+    for (n = 0; n < 8; n = n + 1)  l3_q[n] <= {1'b0, l2_q[2*n]} + {1'b0, l2_q[2*n+1]};
+    for (n = 0; n < 4; n = n + 1)  l4_q[n] <= {1'b0, l3_q[2*n]} + {1'b0, l3_q[2*n+1]};
+    for (n = 0; n < 2; n = n + 1)  l5_q[n] <= {1'b0, l4_q[2*n]} + {1'b0, l4_q[2*n+1]};
+    ssd_q <= {1'b0, l5_q[0]} + {1'b0, l5_q[1]};
   end
 
   always @(posedge clk) begin
-    best_q   <= best_d;
-    best_u_q <= best_u_d;
-    best_v_q <= best_v_d;
+    if (rst) begin
+      for (nt = 1; nt <= 6; nt = nt + 1) tree_tag_q[nt] <= {TG_W{1'b0}};
+    end else begin
+      tree_tag_q[1] <= e_tag;
+      for (nt = 2; nt <= 6; nt = nt + 1) tree_tag_q[nt] <= tree_tag_q[nt-1];
+    end
   end
 
-  // Neighbours of the minimum: read n = 0..3 (left, right, up, down) while nbr_q = n, the
-  // word arrives one clock later.
-  wire [3:0] nbr_ok = {best_v_q < v_hi_q, best_v_q > v_lo_q, best_u_q < u_hi_q, best_u_q > u_lo_q};
-  reg  [5:0] nbr_u;
-  reg  [4:0] nbr_v;
+  // ---- Tracker: running minimum and its neighbours ------------------------------------------
+  wire [TG_W-1:0] t_tag   = tree_tag_q[6];
+  wire [TG_W-1:0] pre_tag = tree_tag_q[5];   // the window one clock behind
+  wire            t_win   = t_tag[TG_WIN];
+  wire [5:0]      t_u     = t_tag[TG_U +: 6];
+  wire [4:0]      t_v     = t_tag[TG_V +: 5];
+  wire [21:0]     up_rd;
 
-  always @(*) begin
-    nbr_u = best_u_q;
-    nbr_v = best_v_q;
-    case (nbr_q[1:0])
-      2'd0:    nbr_u = best_u_q - 6'd1;
-      2'd1:    nbr_u = best_u_q + 6'd1;
-      2'd2:    nbr_v = best_v_q - 5'd1;
-      default: nbr_v = best_v_q + 5'd1;
-    endcase
-  end
-
-  wire [21:0] ssd_rd;
-
+  // SSDs of the previous band by column: read one clock ahead, written as each window passes.
   sdp_ram #(
     .DATA_W(22),
-    .DEPTH (2048),
-    .ADDR_W(11)
-  ) u_ssd_ram (
+    .DEPTH (64),
+    .ADDR_W(6)
+  ) u_line (
     .clk      (clk),
-    .wr_en_i  (p4_q),
-    .wr_addr_i({p4_v_q, p4_u_q}),
+    .wr_en_i  (t_win),
+    .wr_addr_i(t_u),
     .wr_data_i(ssd_q),
-    .rd_en_i  (state_q == S_NBR),
-    .rd_addr_i({nbr_v, nbr_u}),
-    .rd_data_o(ssd_rd)
+    .rd_en_i  (1'b1),
+    .rd_addr_i(pre_tag[TG_U +: 6]),
+    .rd_data_o(up_rd)
   );
 
-  wire [2:0] nbr_prev = nbr_q - 3'd1;
-  wire       unused_nbr_prev = nbr_prev[2];
+  reg        have_q, have_d;
+  reg [21:0] best_q, best_d;
+  reg [5:0]  bu_q, bu_d;
+  reg [4:0]  bv_q, bv_d;
+  reg [21:0] left_q, left_d, right_q, right_d, up_q, up_d, down_q, down_d;
+  reg [21:0] prev_q;
 
-  always @(posedge clk) begin
-    if (state_q == S_NBR && nbr_q != 3'd0) begin
-      case (nbr_prev[1:0])
-        2'd0:    nbr_ssd_q[TM_PE_NBR_LEFT_LSB +: TM_PE_NBR_LEFT_W]   <= nbr_ok[0] ? ssd_rd : 22'd0;
-        2'd1:    nbr_ssd_q[TM_PE_NBR_RIGHT_LSB +: TM_PE_NBR_RIGHT_W] <= nbr_ok[1] ? ssd_rd : 22'd0;
-        2'd2:    nbr_ssd_q[TM_PE_NBR_UP_LSB +: TM_PE_NBR_UP_W]       <= nbr_ok[2] ? ssd_rd : 22'd0;
-        default: nbr_ssd_q[TM_PE_NBR_DOWN_LSB +: TM_PE_NBR_DOWN_W]   <= nbr_ok[3] ? ssd_rd : 22'd0;
-      endcase
+  always @(*) begin
+    have_d  = have_q;
+    best_d  = best_q;
+    bu_d    = bu_q;
+    bv_d    = bv_q;
+    left_d  = left_q;
+    right_d = right_q;
+    up_d    = up_q;
+    down_d  = down_q;
+    // A job's first clock is never a window, so the reset and an update never meet.
+    if (t_tag[TG_JFIRST]) have_d = 1'b0;
+    if (t_win) begin
+      if (t_tag[TG_IN] && (!have_q || ssd_q < best_q)) begin
+        have_d = 1'b1;
+        best_d = ssd_q;
+        bu_d   = t_u;
+        bv_d   = t_v;
+        left_d = prev_q;
+        up_d   = up_rd;
+      end else begin
+        // The windows right of and below the minimum pass after it; a later minimum takes
+        // its own. What they capture before the minimum exists is overwritten or masked.
+        if (t_v == bv_q && t_u == bu_q + 6'd1) right_d = ssd_q;
+        if (t_v == bv_q + 5'd1 && t_u == bu_q) down_d = ssd_q;
+      end
     end
   end
 
-  assign idle_o          = (state_q == S_IDLE);
-  assign res_valid_o     = (state_q == S_DONE);
-  assign res_u_o         = best_u_q;
-  assign res_v_o         = best_v_q;
-  assign res_ssd_o       = best_q;
-  assign res_nbr_o       = nbr_ssd_q;
-  assign res_nbr_valid_o = nbr_ok;
-  assign res_meta_o      = meta_q;
+  always @(posedge clk) begin
+    if (rst) begin
+      have_q <= 1'b0;
+    end else begin
+      have_q <= have_d;
+    end
+  end
+
+  always @(posedge clk) begin
+    best_q  <= best_d;
+    bu_q    <= bu_d;
+    bv_q    <= bv_d;
+    left_q  <= left_d;
+    right_q <= right_d;
+    up_q    <= up_d;
+    down_q  <= down_d;
+    if (t_win) prev_q <= ssd_q;
+    if (t_tag[TG_JFIRST]) cfg_trk_q <= cfg_scan_q;
+  end
+
+  // ---- Results: a two-entry queue ----------------------------------------------------------
+  wire [5:0] tr_u_lo = cfg_trk_q[META_W+16 +: 6];
+  wire [5:0] tr_u_hi = cfg_trk_q[META_W+10 +: 6];
+  wire [4:0] tr_v_lo = cfg_trk_q[META_W+5 +: 5];
+  wire [4:0] tr_v_hi = cfg_trk_q[META_W +: 5];
+  wire [3:0] nbr_ok  = {bv_d < tr_v_hi, bv_d > tr_v_lo, bu_d < tr_u_hi, bu_d > tr_u_lo};
+
+  reg [RES_W-1:0] result;
+  always @(*) begin
+    result = {RES_W{1'b0}};
+    result[TM_PE_RES_U_LSB +: TM_PE_RES_U_W]       = bu_d;
+    result[TM_PE_RES_V_LSB +: TM_PE_RES_V_W]       = bv_d;
+    result[TM_PE_RES_SSD_LSB +: TM_PE_RES_SSD_W]   = best_d;
+    result[TM_PE_RES_NBRV_LSB +: TM_PE_RES_NBRV_W] = nbr_ok;
+    result[TM_PE_RES_META_LSB +: TM_PE_RES_META_W] = cfg_trk_q[META_W-1:0];
+    result[TM_PE_RES_NBR_LSB + TM_PE_NBR_LEFT_LSB +: TM_PE_NBR_LEFT_W]   = nbr_ok[0] ? left_d : 22'd0;
+    result[TM_PE_RES_NBR_LSB + TM_PE_NBR_RIGHT_LSB +: TM_PE_NBR_RIGHT_W] = nbr_ok[1] ? right_d : 22'd0;
+    result[TM_PE_RES_NBR_LSB + TM_PE_NBR_UP_LSB +: TM_PE_NBR_UP_W]       = nbr_ok[2] ? up_d : 22'd0;
+    result[TM_PE_RES_NBR_LSB + TM_PE_NBR_DOWN_LSB +: TM_PE_NBR_DOWN_W]   = nbr_ok[3] ? down_d : 22'd0;
+  end
+
+  assign push = t_tag[TG_JLAST];
+
+  reg [RES_W-1:0] res_q [0:1];  // res_q[0] is the head
+
+  always @(posedge clk) begin
+    if (rst) begin
+      held_q <= 2'd0;
+    end else begin
+      held_q <= held_q + {1'b0, push} - {1'b0, pop};
+    end
+  end
+
+  // The head moves up on a pop; a push lands behind whatever stays.
+  always @(posedge clk) begin
+    if (pop) res_q[0] <= res_q[1];
+    if (push) begin
+      if (held_q == 2'd0 || (held_q == 2'd1 && pop)) res_q[0] <= result;
+      else res_q[1] <= result;
+    end
+  end
+
+  assign free_o          = !job_q && !copy_pend_q;
+  assign res_valid_o     = (held_q != 2'd0);
+  assign res_u_o         = res_q[0][TM_PE_RES_U_LSB +: TM_PE_RES_U_W];
+  assign res_v_o         = res_q[0][TM_PE_RES_V_LSB +: TM_PE_RES_V_W];
+  assign res_ssd_o       = res_q[0][TM_PE_RES_SSD_LSB +: TM_PE_RES_SSD_W];
+  assign res_nbr_o       = res_q[0][TM_PE_RES_NBR_LSB +: TM_PE_RES_NBR_W];
+  assign res_nbr_valid_o = res_q[0][TM_PE_RES_NBRV_LSB +: TM_PE_RES_NBRV_W];
+  assign res_meta_o      = res_q[0][TM_PE_RES_META_LSB +: TM_PE_RES_META_W];
+
+  wire unused_tag = ^{t_tag[TG_BFIRST], t_tag[TG_VALID], pre_tag[TG_W-1:TG_U+6], pre_tag[TG_U-1:0]};
 
 endmodule
 

@@ -8,7 +8,7 @@ target_link_libraries(helios_tb_tm INTERFACE helios_tb helios_golden_tm)
 add_executable(test_tm_rtl test_tm_rtl.cpp)
 target_link_libraries(test_tm_rtl PRIVATE helios_tb_tm helios_tb_harris helios_tb_gtest
     helios_model_Vharris_core helios_model_Vtm_core helios_model_Vtm_core_p1
-    helios_model_Vtm_core_p2 helios_model_Vtm_core_p8)
+    helios_model_Vtm_core_p2)
 gtest_discover_tests(test_tm_rtl NO_PRETTY_VALUES PROPERTIES LABELS tm DISCOVERY_TIMEOUT 60)
 
 add_executable(test_tm_geometry test_tm_geometry.cpp)

@@ -40,6 +40,12 @@ public:
     const std::string& error() const { return error_; }
     uint64_t reads() const { return reads_; }
     uint64_t writes() const { return writes_; }
+    // The port between the first read and the last one (inclusive): its length in cycles and
+    // the writes within it, so a test can tell how often the port sat idle while reads waited.
+    uint64_t read_span() const { return reads_ == 0 ? 0 : last_read_ - first_read_ + 1; }
+    uint64_t writes_in_read_span() const {
+        return reads_ == 0 ? 0 : writes_at_last_read_ - writes_before_first_read_;
+    }
     unsigned latency() const { return latency_; }
     // For tests that check what landed where.
     bool written(uint32_t addr) const { return addr < written_.size() && written_[addr]; }
@@ -61,6 +67,12 @@ public:
             if (!written_[addr])
                 fail(cycle, "read of word " + std::to_string(addr) + " that was never written");
             pending_.push_back({cycle + latency_, mem_[addr]});
+            if (reads_ == 0) {
+                first_read_ = cycle;
+                writes_before_first_read_ = writes_;
+            }
+            last_read_ = cycle;
+            writes_at_last_read_ = writes_;
             ++reads_;
         }
     }
@@ -97,6 +109,8 @@ private:
     std::string error_;
     uint64_t reads_ = 0;
     uint64_t writes_ = 0;
+    uint64_t first_read_ = 0, last_read_ = 0;
+    uint64_t writes_before_first_read_ = 0, writes_at_last_read_ = 0;
 };
 
 }  // namespace helios::tb

@@ -16,10 +16,10 @@
 #include "Vtm_core.h"
 #include "Vtm_core_p1.h"
 #include "Vtm_core_p2.h"
-#include "Vtm_core_p8.h"
 #include "harris_bench.hpp"
 #include "helios/formats/framing.hpp"
 #include "helios/formats/harris.hpp"
+#include "helios/golden/harris.hpp"
 #include "helios/golden/tm.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/test_images.hpp"
@@ -32,6 +32,7 @@ using helios::golden::TmConfig;
 using helios::golden::TmFeature;
 using helios::golden::TmFrame;
 using helios::tb::Beat;
+using helios::tb::CameraTiming;
 using helios::tb::FeatureRelease;
 using helios::tb::StallConfig;
 using helios::tb::TmBench;
@@ -265,29 +266,63 @@ TEST(TmRobust, BadPixelStreamFlaggedNoHang) {
     EXPECT_EQ(bench.dut().frame_err_o, 0);
 }
 
-// ---- Cycle counts (no stalls, both images already in SRAM, so the figures are the
-// matcher's own): interior features with x = 3 mod 4 (16 template reads, 512 search reads).
-// Cycles from one record to the record P features later: with round-robin PEs that is the
-// steady period of the whole array, P times the cycles per feature.
-template <class Model>
-std::vector<uint64_t> group_periods(unsigned latency, size_t p, size_t n, uint64_t* first_latency) {
-    TmBench<Model> bench(StallConfig{}, 9, latency, FeatureRelease::AfterImages);
-    const cv::Mat a = load("aero1_640x480.png");
-    const cv::Mat b = moved(a, 1.0, 1.0, 3, 2);
+// ---- Cycle counts (no stalls, so the figures are the matcher's own): interior features with
+// x = 3 mod 4 (16 template reads, 512 search reads), both images already in SRAM. Cycles from
+// one record to the record P features later: with round-robin PEs that is the steady period of
+// the whole array, P times the cycles per feature.
+std::vector<TmFeature> interior_features(size_t n) {
     std::vector<TmFeature> f;
     for (size_t i = 0; i < n; ++i)
         f.push_back({static_cast<int>(103 + 4 * (i % 100)), static_cast<int>(100 + 8 * (i / 100))});
+    return f;
+}
+
+// What the SRAM port did from the first read to the last: its cycles, the reads, the image
+// writes in between, and so the cycles it sat idle.
+struct PortUse {
+    uint64_t span = 0, reads = 0, writes = 0;
+    uint64_t idle() const { return span - reads - writes; }
+};
+
+template <class Model>
+PortUse port_use(const helios::tb::SramModel<Model>& sram) {
+    return {sram.read_span(), sram.reads(), sram.writes_in_read_span()};
+}
+
+struct CycleRun {
+    std::vector<uint64_t> periods;  // record i - record i-p
+    uint64_t first_latency = 0;     // first feature in to its record
+    uint64_t span = 0;              // record `warmup` to the last record
+    PortUse port;
+};
+
+// With `camera`, a third image is written at one pixel per clock with the MT9V022's blanking
+// while the features are matched: the image's writes take SRAM cycles from the reads.
+template <class Model>
+CycleRun cycle_run(unsigned latency, size_t p, size_t n, size_t warmup, bool camera) {
+    SCOPED_TRACE(camera ? "with the camera writing" : "images in SRAM");
+    TmBench<Model> bench(StallConfig{}, 9, latency, FeatureRelease::AfterImages);
+    const cv::Mat a = load("aero1_640x480.png");
+    const cv::Mat b = moved(a, 1.0, 1.0, 3, 2);
+    const std::vector<TmFeature> f = interior_features(n);
     bench.push_image(a);
     bench.push_image(b);
+    EXPECT_TRUE(bench.sim().run_until([&] { return bench.pixels().idle(); }, 1'000'000));
     bench.push_features(f);
+    // The camera's first pixel and the features' release in the same drive: every feature is
+    // matched while the image comes in (its 480 lines take 352,320 clocks).
+    if (camera) bench.push_camera_image(moved(a, -2.0, 1.0, 0, 0), bench.sim().cycle() + 1);
     bench.expect(tm_match(a, b, f));
     EXPECT_TRUE(bench.run(10'000'000)) << bench.summary();
     EXPECT_TRUE(bench.passed()) << bench.summary();
+    expect_clean(bench);
     const auto& r = bench.record_cycles();
-    std::vector<uint64_t> d;
-    for (size_t i = p; i < r.size(); ++i) d.push_back(r[i] - r[i - p]);
-    *first_latency = r.at(0) - bench.features().first_cycle();
-    return d;
+    CycleRun run;
+    for (size_t i = p; i < r.size(); ++i) run.periods.push_back(r[i] - r[i - p]);
+    run.first_latency = r.at(0) - bench.features().first_cycle();
+    run.span = r.back() - r.at(warmup);
+    run.port = port_use(bench.sram());
+    return run;
 }
 
 // After the first round, every group period is the same.
@@ -298,25 +333,118 @@ uint64_t steady(const std::vector<uint64_t>& d, size_t warmup) {
 }
 
 TEST(TmCycles, PerFeatureExact) {
-    uint64_t lat1 = 0, lat2 = 0, lat4 = 0, lat8 = 0;
-    const uint64_t g1 = steady(group_periods<Vtm_core_p1>(1, 1, 6, &lat1), 1);
-    const uint64_t g2 = steady(group_periods<Vtm_core_p2>(3, 2, 10, &lat2), 2);
-    const uint64_t g4 = steady(group_periods<Vtm_core>(3, 4, 24, &lat4), 4);
-    const uint64_t g8 = steady(group_periods<Vtm_core_p8>(3, 8, 32, &lat8), 8);
+    const CycleRun r1 = cycle_run<Vtm_core_p1>(1, 1, 6, 1, false);
+    const CycleRun r2 = cycle_run<Vtm_core_p2>(3, 2, 10, 2, false);
+    const CycleRun r3 = cycle_run<Vtm_core>(3, 3, 24, 3, false);
+    const uint64_t g1 = steady(r1.periods, 1), g2 = steady(r2.periods, 2),
+                   g3 = steady(r3.periods, 3);
     std::cout << "[ cycles ] per feature: P=1 (SRAM latency 1) " << g1 << ", P=2 " << g2 / 2.0
-              << ", P=4 " << g4 / 4.0 << ", P=8 " << g8 / 8.0 << "; first result after " << lat1
-              << " / " << lat2 << " / " << lat4 << " / " << lat8 << " cycles\n";
-    // docs/tm.md section 6: a PE is busy 2146 + (latency - 1) cycles per job, the dispatcher
-    // needs 2 + 16 + 512 = 530 SRAM-port cycles per feature; the period of P features is the
-    // larger of the PE time and P x 530.
-    EXPECT_EQ(g1, 2146u);
-    EXPECT_EQ(g2, 2148u);      // 1074 per feature, PE-bound
-    EXPECT_EQ(g4, 2148u);      // 537 per feature, PE-bound by 28 cycles per 4 features
-    EXPECT_EQ(g8, 8u * 530u);  // 530 per feature: one SRAM read every clock
-    EXPECT_EQ(lat1, 2146u);
-    EXPECT_EQ(lat2, 2148u);
-    EXPECT_EQ(lat4, 2148u);
-    EXPECT_EQ(lat8, 2148u);
+              << ", P=3 " << g3 / 3.0 << "; first result after " << r1.first_latency << " / "
+              << r2.first_latency << " / " << r3.first_latency << " cycles; SRAM port idle "
+              << r1.port.idle() << " / " << r2.port.idle() << " / " << r3.port.idle()
+              << " cycles between the first read and the last\n";
+    // docs/tm.md section 6: a PE scans a job in 25 x 58 = 1450 clocks while its next job loads,
+    // the dispatcher needs 2 + 16 + 512 = 530 SRAM-port cycles per feature; the period of P
+    // features is the larger of 1450 and P x 530.
+    EXPECT_EQ(g1, 1450u);      // PE-bound
+    EXPECT_EQ(g2, 1450u);      // 725 per feature, PE-bound
+    EXPECT_EQ(g3, 3u * 530u);  // 530 per feature: one SRAM read every clock but two
+    // A feature's first record: 2 set-up cycles, 528 reads, 5 + (latency - 3) cycles for the
+    // last word through the SRAM controller, 3 to start the scan, the 1450-clock scan, 10 + the
+    // squarer's extra latency (3 for LUTs) down the PE's pipeline, 2 to the output.
+    EXPECT_EQ(r1.first_latency, 2000u);
+    EXPECT_EQ(r2.first_latency, 1999u);
+    EXPECT_EQ(r3.first_latency, 1999u);
+    // P = 3 keeps the port busy but for the dispatcher's two set-up cycles per feature.
+    EXPECT_EQ(r3.port.reads, 24u * 528u);
+    EXPECT_EQ(r3.port.idle(), 23u * 2u);
+}
+
+// The shipped builds while the camera writes the next image at one pixel per clock with its
+// blanking: the writes win the port, so P = 3, bound by the SRAM, gives each written word's
+// cycle to the write and idles the port at most for its two set-up cycles per feature; P = 1,
+// bound by its PE, loses nothing.
+TEST(TmCycles, PerFeatureWithCameraWriting) {
+    const CycleRun r1 = cycle_run<Vtm_core_p1>(1, 1, 6, 1, true);
+    const CycleRun r3 = cycle_run<Vtm_core>(3, 3, 120, 3, true);
+    const uint64_t g1 = steady(r1.periods, 1);
+    std::cout << "[ cycles ] with the camera writing: P=1 (SRAM latency 1) " << g1
+              << " per feature; P=3 " << r3.span << " cycles from record 3 to record 119 ("
+              << static_cast<double>(r3.span) / 116 << " per feature); SRAM port from the first "
+              << "read to the last: " << r3.port.span << " cycles, " << r3.port.reads
+              << " reads, " << r3.port.writes << " image writes, " << r3.port.idle()
+              << " idle\n";
+    EXPECT_EQ(g1, 1450u);
+    EXPECT_EQ(r3.port.reads, 120u * 528u);
+    EXPECT_EQ(r3.port.writes, 17'720u);
+    // Fewer idle cycles than the 2 x 119 set-up cycles: a write that falls on one uses it.
+    EXPECT_EQ(r3.port.idle(), 140u);
+    EXPECT_EQ(r3.span, 78'493u);  // 676.7 cycles per feature while the image comes in
+}
+
+// ---- Frame rate: a frame dense enough to need twice the thesis's 2,636 matches per frame,
+// matched while the camera writes the next image (docs/tm.md section 6). Frame 0 comes as the
+// sensor sends it, frame 1 follows one sensor frame later (525 lines of 734 clocks; the 30-fps
+// vertical blanking only delays it), and frame 0's pairs must all be out within one 30-fps
+// frame period (3,333,333 clocks at 100 MHz) of frame 1's first pixel.
+struct DenseRun {
+    size_t pairs = 0;
+    uint64_t cycles = 0;  // frame 1's first pixel to frame 0's marker
+    PortUse port;
+};
+
+DenseRun dense_frame(const cv::Mat& a, const cv::Mat& b, uint16_t threshold, bool nms) {
+    const std::vector<uint32_t> words =
+        helios::golden::harris(a, {a.cols, a.rows, threshold, nms}).features;
+    std::vector<TmFeature> f;
+    for (uint32_t w : words) {
+        const helios::formats::Feature d = helios::formats::harris::unpack(w);
+        f.push_back({static_cast<int>(d.x), static_cast<int>(d.y)});
+    }
+    TmBench<Vtm_core> bench(StallConfig{}, 11, 3, FeatureRelease::Immediately);
+    const CameraTiming cam;
+    const uint64_t sensor_frame = (480 + 45) * (640 + cam.h_blank);
+    bench.push_camera_image(a, 100, cam);
+    bench.push_camera_image(b, 100 + sensor_frame, cam);
+    bench.push_features(f);
+    const TmFrame g = tm_match(a, b, f);
+    bench.expect(g);
+    EXPECT_TRUE(bench.run(2 * cam.frame_period + sensor_frame)) << bench.summary();
+    EXPECT_TRUE(bench.passed()) << bench.summary();
+    expect_clean(bench);
+    DenseRun run;
+    run.pairs = g.pairs.size();
+    run.cycles = bench.marker_cycles().at(0) - bench.pixels().user_cycles().at(1);
+    run.port = port_use(bench.sram());
+    std::cout << "[ cycles ] " << f.size() << " features, " << run.pairs << " pairs matched "
+              << run.cycles << " cycles after the next image's first pixel ("
+              << static_cast<double>(run.cycles) / static_cast<double>(run.pairs)
+              << " per pair; a 30-fps frame period is " << cam.frame_period
+              << "); SRAM port from the first read to the last: " << run.port.span << " cycles, "
+              << run.port.reads << " reads, " << run.port.writes << " image writes, "
+              << run.port.idle() << " idle\n";
+    EXPECT_LT(run.cycles, cam.frame_period);
+    return run;
+}
+
+TEST(TmFrameRate, SyntheticTextureTwiceTheThesis) {
+    cv::Mat m = noise(640, 480, 42), tex;
+    cv::GaussianBlur(m, tex, cv::Size(0, 0), 1.25);
+    cv::normalize(tex, tex, 0, 255, cv::NORM_MINMAX);
+    const DenseRun r = dense_frame(tex, moved(tex, 0.5, 1.0, 3, -2), 0, true);
+    EXPECT_GE(r.pairs, 5272u);
+    EXPECT_EQ(r.pairs, 5822u);  // of 5,924 Harris features; 102 too close to the border
+    EXPECT_EQ(r.cycles, 3'130'830u);
+    EXPECT_EQ(r.port.idle(), 20'055u);
+}
+
+TEST(TmFrameRate, PhotographLowThresholdTwiceTheThesis) {
+    const cv::Mat a = load("aero1_640x480.png");
+    const DenseRun r = dense_frame(a, moved(a, 1.0, 1.0, 3, 2), 1, false);
+    EXPECT_GE(r.pairs, 5272u);
+    EXPECT_EQ(r.pairs, 5440u);  // of 5,463 Harris features
+    EXPECT_EQ(r.cycles, 2'943'760u);
+    EXPECT_EQ(r.port.idle(), 13'703u);
 }
 
 // The SRAM model itself: data returns exactly `latency` edges after the read, and each

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,65 @@ private:
     size_t released_ = 0;
 };
 
+// The camera's timing (docs/tm.md section 6): an MT9V022 sends a line's pixels on consecutive
+// pixel clocks, then waits its horizontal blanking (register R0x05, 94 clocks by default); its
+// vertical blanking (R0x06) sets the frame rate. One pixel clock is one core clock here, the
+// worst case for the SRAM port: the image's writes come four times as dense as at the board's
+// 26.6 MHz pixel clock.
+struct CameraTiming {
+    uint64_t h_blank = 94;              // clocks between a line's last pixel and the next line
+    uint64_t frame_period = 3'333'333;  // first pixel to first pixel: 30 fps at 100 MHz
+};
+
+// Puts each pixel of its frames on the pixel input at the cycle the camera sends it. A camera
+// cannot wait: a pixel the core has not taken one clock after it was offered is an error.
+class CameraFeeder : public Agent {
+public:
+    explicit CameraFeeder(Input<CData>& pix) : pix_(pix) {}
+
+    // The frame's first pixel goes out at cycle `start`, line y at start + y * (W + h_blank).
+    void add(const cv::Mat& gray8, uint64_t start, const CameraTiming& t) {
+        frames_.push_back({std::vector<uint8_t>(gray8.begin<uint8_t>(), gray8.end<uint8_t>()),
+                           static_cast<uint64_t>(gray8.cols), start, t.h_blank, 0});
+    }
+    bool idle() const { return frames_.empty(); }
+    const std::string& error() const { return error_; }
+
+    void sample(uint64_t) override {}
+    void drive(uint64_t cycle) override {
+        // The source runs first: it offers the pixel pushed in the last drive at this edge, so
+        // only that one may still be queued; one clock later the queue must be empty.
+        const size_t offered = (pushed_ && last_push_ + 1 == cycle) ? 1 : 0;
+        if (pushed_ && cycle <= last_push_ + 2 && pix_.source().queued() > offered &&
+            error_.empty())
+            error_ = "camera: a pixel before cycle " + std::to_string(cycle) + " was not taken";
+        while (!frames_.empty() && frames_.front().next == frames_.front().pixels.size())
+            frames_.pop_front();
+        if (frames_.empty()) return;
+        Frame& f = frames_.front();
+        const uint64_t x = f.next % f.width, y = f.next / f.width;
+        if (cycle != f.start + y * (f.width + f.h_blank) + x) return;
+        if (f.next == 0 && pix_.source().queued() > offered && error_.empty())
+            error_ = "camera: frame at cycle " + std::to_string(cycle) + " behind other pixels";
+        pix_.push({f.pixels[f.next], x + 1 == f.width, f.next == 0});
+        last_push_ = cycle;
+        pushed_ = true;
+        ++f.next;
+    }
+
+private:
+    struct Frame {
+        std::vector<uint8_t> pixels;
+        uint64_t width, start, h_blank;
+        size_t next;
+    };
+    Input<CData>& pix_;
+    std::deque<Frame> frames_;
+    uint64_t last_push_ = 0;
+    bool pushed_ = false;
+    std::string error_;
+};
+
 // tm_core's two inputs, its pair stream, its SRAM and the image sizes; the rest is the base.
 template <class Model>
 class TmBench : public Bench<Model> {
@@ -90,6 +150,7 @@ public:
                                   stall)),
           sram_(this->dut(), sram_latency, size_t{1} << 20, x_seed),
           feeder_(pix_.source(), feat_, rel, marker_cycles_),
+          camera_(pix_),
           sizes_(this->template add_frame_settings<cv::Size>(pix_, [this](const cv::Size& s) {
               this->dut().width_i = static_cast<SData>(s.width);
               this->dut().height_i = static_cast<SData>(s.height);
@@ -110,8 +171,11 @@ public:
         };
         this->add_agent(sram_);
         this->add_agent(feeder_);
+        this->add_agent(camera_);
         this->add_check([this] { return sram_.error(); });
+        this->add_check([this] { return camera_.error(); });
         this->add_pending([this] { return !feeder_.idle(); });
+        this->add_pending([this] { return !camera_.idle(); });
         this->start();
     }
 
@@ -129,6 +193,12 @@ public:
         this->dut().search_dy_i = static_cast<SData>(dy & 0x3FF);
     }
 
+    // An image sent as the camera sends it, its first pixel at cycle `start`; the pixels
+    // already queued must be gone by then.
+    void push_camera_image(const cv::Mat& gray8, uint64_t start, const CameraTiming& t = {}) {
+        camera_.add(gray8, start, t);
+        sizes_.add(gray8.size());
+    }
     void push_image(const cv::Mat& gray8) {
         pix_.push_frame(std::vector<uint64_t>(gray8.begin<uint8_t>(), gray8.end<uint8_t>()),
                         gray8.cols, gray8.rows);
@@ -165,6 +235,7 @@ private:
     std::vector<uint64_t> record_cycles_;
     std::vector<uint64_t> marker_cycles_;  // before feeder_, which reads it
     TmFeatureFeeder feeder_;
+    CameraFeeder camera_;
     FrameSettings<cv::Size>& sizes_;
     int beat_in_record_ = 0;
 };

@@ -390,7 +390,7 @@ inline constexpr auto kRegisters = [] {
 struct BuildParams {
     uint32_t max_width = 640;
     uint32_t max_height = 480;
-    uint32_t pes = 4;
+    uint32_t pes = 3;
     uint32_t colors = 2;
     uint32_t pq_n = 20;
     uint32_t sram_lat = 3;

@@ -91,13 +91,15 @@ using PeNbrRight = Field<44, 22>;
 using PeNbrLeft = Field<66, 22>;
 static_assert(PeNbrLeft::msb + 1 == PeResNbr::width);
 
-// The dispatcher's SRAM read tag, returned with each word: {last, pe[2:0], tmpl, row[4:0],
-// word[3:0]}.
+// The dispatcher's SRAM read tag, returned with each word: {off[1:0], last, pe[2:0], tmpl,
+// row[4:0], word[3:0]}; off is the template's byte offset in its first word (template reads
+// only), which the return path uses to align the template rows before they reach the PE.
 using TagWord = Field<0, 4>;
 using TagRow = Field<4, 5>;
 using TagTmpl = Field<9, 1>;
 using TagPe = Field<10, 3>;
 using TagLast = Field<13, 1>;
-inline constexpr unsigned kTagBits = 14;
+using TagOff = Field<14, 2>;
+inline constexpr unsigned kTagBits = 16;
 
 }  // namespace helios::formats::tm
