@@ -15,4 +15,6 @@ helios_core(tm_core DIRS tm common SYNTH PARAMS SQ_DSP=0 SQ_ROM=3)
 helios_core(tm_core DIRS tm common SYNTH PARAMS SQ_DSP=0 SQ_ROM=0)
 # The search geometry on its own, for its test against golden::tm_area (tb/tm/test_tm_geometry.cpp).
 helios_core(tm_geometry DIRS tm common MODEL Vtm_geometry)
+# The per-feature search offset on its own, against golden::tm_offset (tb/tm/test_tm_predict.cpp).
+helios_core(tm_predict DIRS tm common MODEL Vtm_predict)
 helios_core(tm_core DIRS tm common PARAMS RING_LOG2=1)
