@@ -147,13 +147,18 @@ function(helios_rtl_targets)
                 string(APPEND ydirs " -libdir ${HELIOS_RTL_DIR}/${d}")
                 string(APPEND incs " -I${HELIOS_RTL_DIR}/${d}")
             endforeach()
+            # A parameter set goes through chparam on the top read with -defer: read without it,
+            # the top is elaborated with its defaults and hierarchy would rename the re-derived
+            # one, so synth_xilinx -top would not find it.
             set(chparams "")
+            set(defer "")
             foreach(p ${params})
                 string(REPLACE "=" " " pv "${p}")
                 string(APPEND chparams " -set ${pv}")
             endforeach()
             if(chparams)
                 set(chparams "; chparam${chparams} ${top}")
+                set(defer " -defer")
             endif()
             foreach(family ${HELIOS_SYNTH_FAMILIES})
                 set(out "${HELIOS_SYNTH_DIR}/${family}")
@@ -161,7 +166,7 @@ function(helios_rtl_targets)
                 set(stat "${out}/${name}.stat")
                 add_custom_command(OUTPUT "${stat}"
                     COMMAND ${HELIOS_YOSYS} -q -l "${out}/${name}.log" -p
-                        "verilog_defaults -add${incs}; read_verilog ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
+                        "verilog_defaults -add${incs}; read_verilog${defer} ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
                     DEPENDS ${deps}
                     COMMENT "synth: yosys ${family} ${name}"
                     VERBATIM)
