@@ -435,9 +435,8 @@ TEST(TmCycles, PerFeatureWithCameraWriting) {
     std::cout << "[ cycles ] with the camera writing: P=1 (SRAM latency 1) " << g1
               << " per feature; P=3 " << r3.span << " cycles from record 3 to record 119 ("
               << static_cast<double>(r3.span) / 116 << " per feature); SRAM port from the first "
-              << "read to the last: " << r3.port.span << " cycles, " << r3.port.reads
-              << " reads, " << r3.port.writes << " image writes, " << r3.port.idle()
-              << " idle\n";
+              << "read to the last: " << r3.port.span << " cycles, " << r3.port.reads << " reads, "
+              << r3.port.writes << " image writes, " << r3.port.idle() << " idle\n";
     EXPECT_EQ(g1, 1450u);
     EXPECT_EQ(r3.port.reads, 120u * 528u);
     EXPECT_EQ(r3.port.writes, 17'720u);
