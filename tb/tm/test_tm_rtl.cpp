@@ -413,9 +413,9 @@ TEST(TmCycles, PerFeatureExact) {
     EXPECT_EQ(g1, 1450u);      // PE-bound
     EXPECT_EQ(g2, 1450u);      // 725 per feature, PE-bound
     EXPECT_EQ(g3, 3u * 530u);  // 530 per feature: one SRAM read every clock but two
-    // A feature's first record: 2 set-up cycles, 528 reads, 5 + (latency - 3) cycles for the
-    // last word through the SRAM controller, 3 to start the scan, the 1450-clock scan, 10 + the
-    // squarer's extra latency (3 for LUTs) down the PE's pipeline, 2 to the output.
+    // A feature's first record: its 530 dispatch cycles, the last word's way back through the
+    // SRAM controller (shorter at latency 1), the 1450-clock scan and the PE's pipeline (3
+    // clocks longer with LUT squares, P = 1's kind) to the output.
     EXPECT_EQ(r1.first_latency, 2000u);
     EXPECT_EQ(r2.first_latency, 1999u);
     EXPECT_EQ(r3.first_latency, 1999u);
