@@ -187,10 +187,11 @@ TEST(SystemCycles, FullFrameOnePixelPerClock) {
     EXPECT_EQ(rtl.read_reg(hr::kCntCamStall), 0u) << "the camera was never held back";
     // Frame 0: W*H pixels, Harris's 3W + 3 flush, then 43 cycles of pipeline, interrupt and the
     // register reads of its results. Frame 1: matching frame 0's 1,736 features into frame 1
-    // takes the frame's arrival and 714,380 cycles more (about 590 cycles a pair, the pair
-    // write-back included); at 30 frames per second a frame period is 3.33 M cycles.
+    // takes the frame's arrival and 700,469 cycles more (about 582 cycles a pair, the image's
+    // writes and the pair write-back included); at 30 frames per second a frame period is
+    // 3.33 M cycles.
     EXPECT_EQ(cycles[0], 309'166u);
-    EXPECT_EQ(cycles[1], 1'023'546u);
+    EXPECT_EQ(cycles[1], 1'009'635u);
 }
 
 // docs/gtkw/helios_top.gtkw names only signals a trace of the top has.
