@@ -5,8 +5,12 @@
 // docs/tm.md section 4. Harris cannot be held up, so s_axis_feat_tready is 1 and a word that
 // finds no room is lost: a feature needs two free entries, because one is kept for the end-of-
 // frame marker so that a flood of features cannot lose the frame's end. Lost features are
-// counted (overflow_counter, docs/framing.md section 4); a lost marker, which desynchronises
-// feature frames from images, is a separate sticky flag.
+// counted (overflow_counter, docs/framing.md section 5). A marker is never lost: the n-th
+// feature frame must stay the n-th image's, or every later pair would join the wrong images.
+// A marker that still finds the FIFO full (two frames' ends in a row under a flood) is owed:
+// it enters as soon as there is room, and every feature that arrives meanwhile, which belongs
+// to a later frame, is dropped and counted, so the owed marker still ends its own frame. The
+// sticky marker_lost_o says that a marker had to wait.
 module tm_feat_fifo #(
   parameter integer FEAT_FIFO_LOG2 = 12 // log2 of the depth, 2..16
 ) (
@@ -28,7 +32,7 @@ module tm_feat_fifo #(
   input  wire                        err_clear_i,
   output wire                        overflow_o,         // sticky: a feature was lost to a full FIFO
   output wire [OVERFLOW_COUNT_W-1:0] overflow_count_o,   // features lost (saturating)
-  output wire                        marker_lost_o       // sticky: an end-of-frame marker was lost
+  output wire                        marker_lost_o       // sticky: a marker found the FIFO full (it was owed)
 );
 
   `include "helios_formats.vh"
@@ -51,17 +55,38 @@ module tm_feat_fifo #(
   wire                    full;
   wire [FEAT_FIFO_LOG2:0] level;
 
+  // Markers owed to the FIFO, oldest first; 8 bits as the dispatcher's frame numbers, which
+  // never let more frames than that be in flight. A marker arriving at 255 owed is truly lost.
+  localparam [7:0] OWED_MAX = 8'hFF;
+  reg  [7:0] owed_q, owed_d;
+  wire       owing     = (owed_q != 8'd0);
+
   wire in_marker = s_axis_feat_tvalid && s_axis_feat_tlast;
   wire in_feat   = s_axis_feat_tvalid && !s_axis_feat_tlast;
-  wire push_feat = in_feat && (level < FEAT_ROOM);
-  wire push_mark = in_marker && !full;
+  // While a marker is owed nothing overtakes it: features are dropped, markers queue behind.
+  wire push_feat = in_feat && !owing && (level < FEAT_ROOM);
+  wire push_owed = owing && !full;
+  wire push_mark = in_marker && !owing && !full;
+  wire owe_mark  = in_marker && (owing || full);
+  wire mark_lost = owe_mark && !push_owed && (owed_q == OWED_MAX);
+
+  always @(*) begin
+    owed_d = owed_q;
+    if (owe_mark && !push_owed && !mark_lost) owed_d = owed_q + 8'd1;
+    else if (!owe_mark && push_owed)          owed_d = owed_q - 8'd1;
+  end
+
+  always @(posedge clk) begin
+    if (rst) owed_q <= 8'd0;
+    else     owed_q <= owed_d;
+  end
 
   reg [ENTRY_W-1:0] entry;
   always @(*) begin
     entry                              = {ENTRY_W{1'b0}};
     entry[E_Y_LSB +: HARRIS_FEAT_Y_W]  = s_axis_feat_tdata[HARRIS_FEAT_Y_LSB +: HARRIS_FEAT_Y_W];
     entry[E_X_LSB +: HARRIS_FEAT_X_W]  = s_axis_feat_tdata[HARRIS_FEAT_X_LSB +: HARRIS_FEAT_X_W];
-    entry[E_MARK_LSB]                  = in_marker;
+    entry[E_MARK_LSB]                  = in_marker || push_owed;
   end
 
   sync_fifo #(
@@ -70,7 +95,7 @@ module tm_feat_fifo #(
   ) u_fifo (
     .clk      (clk),
     .rst      (rst),
-    .wr_en_i  (push_feat || push_mark),
+    .wr_en_i  (push_feat || push_mark || push_owed),
     .wr_data_i(entry),
     .rd_en_i  (pop_i),
     .rd_data_o(head),
@@ -90,7 +115,7 @@ module tm_feat_fifo #(
     .count_o   (overflow_count_o)
   );
 
-  // Sticky; a clear in the same cycle as a loss leaves the loss flagged (docs/framing.md).
+  // Sticky; a clear in the same cycle as a new owed marker leaves it flagged (docs/framing.md).
   reg marker_lost_q;
   always @(posedge clk) begin
     if (rst) begin

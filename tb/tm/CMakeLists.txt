@@ -14,3 +14,8 @@ gtest_discover_tests(test_tm_rtl NO_PRETTY_VALUES PROPERTIES LABELS tm DISCOVERY
 add_executable(test_tm_geometry test_tm_geometry.cpp)
 target_link_libraries(test_tm_geometry PRIVATE helios_tb_tm helios_tb_gtest helios_model_Vtm_geometry)
 gtest_discover_tests(test_tm_geometry PROPERTIES LABELS tm DISCOVERY_TIMEOUT 60)
+
+# Faults (docs/robustness.md): broken pixel streams, an owed marker, resets in mid-work.
+add_executable(test_tm_fault test_tm_fault.cpp)
+target_link_libraries(test_tm_fault PRIVATE helios_tb_tm helios_tb_gtest helios_model_Vtm_core_p1)
+gtest_discover_tests(test_tm_fault NO_PRETTY_VALUES PROPERTIES LABELS tm-fault DISCOVERY_TIMEOUT 60)

@@ -41,6 +41,16 @@ public:
     uint64_t reads() const { return reads_; }
     uint64_t writes() const { return writes_; }
     unsigned latency() const { return latency_; }
+    // Every word holds junk, as a real SRAM does at power-up, and counts as written: for runs
+    // with broken pixel streams, where a cut frame's list reads the rows its image never got
+    // (docs/framing.md section 4) and the never-written check would flag what the spec allows.
+    void power_up_junk() {
+        for (size_t a = 0; a < mem_.size(); ++a) {
+            mem_[a] = static_cast<uint32_t>(rng_());
+            written_[a] = true;
+        }
+    }
+
     // For tests that check what landed where.
     bool written(uint32_t addr) const { return addr < written_.size() && written_[addr]; }
     uint32_t word(uint32_t addr) const { return mem_.at(addr); }

@@ -3,6 +3,7 @@
 // and its golden predictions.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -118,6 +119,7 @@ public:
     SramModel<Model>& sram() { return sram_; }
     Scoreboard& scoreboard() { return pairs_.scoreboard(); }
     const AxisMonitor<QData>& pair_monitor() const { return pairs_.monitor(); }
+    AxisSink<QData>& pair_sink() { return pairs_.sink(); }
     const AxisSource<CData>& pixels() const { return pix_.source(); }
     const AxisSource<IData>& features() const { return feat_.source(); }
     // Handshake cycle of the first beat of every record, and of every marker.
@@ -140,19 +142,34 @@ public:
     void push_features(const std::vector<Beat>& beats) { feeder_.add(beats); }
     void push_features(const std::vector<golden::TmFeature>& f) { push_features(feature_beats(f)); }
 
-    void expect(const golden::TmFrame& g) {
+    void expect(const golden::TmFrame& g) { expect_masked(g, {~uint64_t{0}, ~uint64_t{0}}); }
+
+    // A frame matched from or into an image a broken stream garbled: which features are matched
+    // and where their windows are depends on the positions and sizes only, so the feature
+    // position, the valid-neighbour bits, the zero padding and the marker must still be right;
+    // the match and its SSDs come from pixels no model has.
+    void expect_geometry_only(const golden::TmFrame& g) {
+        namespace ft = formats::tm;
+        const auto all = [](auto f) { return decltype(f)::put(decltype(f)::max()); };
+        const uint64_t beat0 = all(ft::PairX{}) | all(ft::PairY{}) | all(ft::PairNbrValid{});
+        const uint64_t padding = ~(all(ft::PairNbrLo{}) | all(ft::PairNbrHi{}));
+        expect_masked(g, {beat0, padding});
+    }
+
+private:
+    // masks[0] for a record's first beat, masks[1] for its two neighbour beats.
+    void expect_masked(const golden::TmFrame& g, std::array<uint64_t, 2> masks) {
         bool first = true;
         for (const auto& p : g.pairs) {
             const auto w = formats::tm::pack(p);
             for (int k = 0; k < 3; ++k)
-                pairs_.expect(
-                    {w[k], false, first && k == 0, static_cast<int>(p.x), static_cast<int>(p.y)});
+                pairs_.expect({w[k], false, first && k == 0, static_cast<int>(p.x),
+                               static_cast<int>(p.y), masks[k == 0 ? 0 : 1]});
             first = false;
         }
         pairs_.expect({golden::tm_marker(g), true, first, -1, -1});
     }
 
-private:
     static StallConfig other(StallConfig s, uint64_t k) {
         s.seed ^= 0x9e3779b97f4a7c15ull * (k + 1);
         return s;

@@ -59,14 +59,15 @@ void Scoreboard::check(const Beat& actual, uint64_t cycle) {
         return;
     }
     const Expected& e = queue_.front();
-    const bool same = actual.data == e.data &&
+    const bool same = ((actual.data ^ e.data) & e.mask) == 0 &&
                       (!check_sideband_ || (actual.last == e.last && actual.user == e.user));
     if (!same) {
         const int digits = std::max(hex_len(e.data), hex_len(actual.data));
         error_ = name_ + ": mismatch at item " + std::to_string(index) + describe(e) + where +
                  ": expected " + beat_text(e.data, e.last, e.user, digits) + ", got " +
                  beat_text(actual.data, actual.last, actual.user, digits) +
-                 (check_sideband_ ? "" : " (sideband not checked)");
+                 (check_sideband_ ? "" : " (sideband not checked)") +
+                 (e.mask == ~uint64_t{0} ? "" : " (data compared under mask " + hex(e.mask) + ")");
         return;
     }
     queue_.pop_front();

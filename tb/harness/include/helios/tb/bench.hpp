@@ -34,6 +34,8 @@ public:
     virtual bool done() const = 0;
     virtual uint64_t handshakes() const = 0;
     virtual std::string summary() const = 0;
+    // The DUT is reset in mid-run: predictions of outputs not yet produced are void.
+    virtual void on_dut_reset() {}
 };
 
 // A slave port of the DUT: the source that feeds it and a monitor of the AXI rule on it.
@@ -130,6 +132,8 @@ public:
                               " word(s), not checked word by word";
     }
 
+    void on_dut_reset() override { sb_.drop_pending(); }
+
     std::vector<Agent*> agents() { return {&sink_, &monitor_}; }
 
 private:
@@ -169,6 +173,8 @@ public:
     std::string summary() const override {
         return monitor_.ok() ? sb_.summary() : monitor_.error();
     }
+
+    void on_dut_reset() override { sb_.drop_pending(); }
 
     std::vector<Agent*> agents() { return {&monitor_}; }
 
@@ -231,6 +237,15 @@ public:
         return true;
     }
     bool passed() const { return ok() && finished(); }
+
+    // Resets the DUT in the middle of a run (a frame, a search, a readout half done): every
+    // prediction not yet matched is dropped, so an output word of the work the reset cut off
+    // that still comes out is an unexpected (stale) item. Sources keep what they still hold;
+    // a bench that wants no more of a cut frame pushes only its first part.
+    void reset_dut(unsigned cycles = 4) {
+        sim_.reset(cycles);
+        for (const auto& s : streams_) s->on_dut_reset();
+    }
 
     // One line per stream and check; the failures first, so a long summary starts with them.
     std::string summary() const {

@@ -14,13 +14,16 @@
 
 namespace helios::tb {
 
-// x, y: the pixel the item belongs to, only for messages (-1 = not a pixel).
+// x, y: the pixel the item belongs to, only for messages (-1 = not a pixel). mask: the data bits
+// compared; a word whose other bits no model can predict (a record computed from an image a
+// broken stream garbled) keeps the fields that must still be right.
 struct Expected {
     uint64_t data;
     bool last = false;
     bool user = false;
     int x = -1;
     int y = -1;
+    uint64_t mask = ~uint64_t{0};
 };
 
 // Items are queued from the golden model and popped on each output handshake, so the check does
@@ -36,6 +39,9 @@ public:
     void expect_frame(const std::vector<uint64_t>& pixels, int width, int height);
 
     void check(const Beat& actual, uint64_t cycle);
+    // Forgets every prediction not yet matched: the DUT was reset, so none of them may arrive,
+    // and anything that does arrive before the next prediction is a stale result.
+    void drop_pending() { queue_.clear(); }
     // For AxisSink::on_beat; the scoreboard must outlive the sink's last handshake.
     std::function<void(const Beat&, uint64_t)> checker();
 
