@@ -59,7 +59,7 @@ module helios_regs #(
   output wire [8*COLORS-1:0] s_hi_o,
   output wire [8*COLORS-1:0] v_lo_o,
   output wire [8*COLORS-1:0] v_hi_o,
-  output wire [3:0]          err_clear_o,      // pulses: {pq, streak, tm, harris}
+  output wire [3:0]          err_clear_o,      // pulses: {pq, streak, tm, harris}; ERR_TOP is cleared here
   output wire [15:0]         uart_div_o,
   output wire                irq_o,
 
@@ -86,6 +86,8 @@ module helios_regs #(
   input  wire [23:0]         streak_dropped_i,
   input  wire                cnt_cam_stall_i,
   input  wire                cnt_list_lost_i,
+  input  wire [4:0]          cam_err_i,        // framing errors the last camera beat raised
+  input  wire                streak_lost_i,    // a frame's streaks dropped whole (STREAK_END full)
 
   // FIFOs read through the bus.
   input  wire [31:0]         list_data_i,
@@ -299,7 +301,7 @@ module helios_regs #(
 
   // ---- Pulses: soft reset, error clears, counter clear, UART pushes ---------------------------
   reg       soft_reset_q;
-  reg [3:0] err_clear_q;
+  reg [4:0] err_clear_q;
   reg       cnt_clear_q;
   reg       uart_push_q;
   reg [7:0] uart_data_q;
@@ -310,12 +312,12 @@ module helios_regs #(
   always @(posedge clk) begin
     if (rst) begin
       soft_reset_q <= 1'b0;
-      err_clear_q  <= 4'd0;
+      err_clear_q  <= 5'd0;
       cnt_clear_q  <= 1'b0;
       uart_push_q  <= 1'b0;
     end else begin
       soft_reset_q <= wr_control && strb3 && wr_data[REG_CONTROL_SOFT_RESET_LSB];
-      err_clear_q  <= (wr && strb0 && (wr_addr == REG_ERR_CLEAR[11:0])) ? wr_data[3:0] : 4'd0;
+      err_clear_q  <= (wr && strb0 && (wr_addr == REG_ERR_CLEAR[11:0])) ? wr_data[4:0] : 5'd0;
       cnt_clear_q  <= wr && strb0 && (wr_addr == REG_CNT_CLEAR[11:0]) &&
                       wr_data[REG_CNT_CLEAR_ALL_LSB];
       uart_push_q  <= wr && strb0 && (wr_addr == REG_UART_TX[11:0]);
@@ -326,11 +328,24 @@ module helios_regs #(
     uart_data_q <= wr_data[7:0];
   end
 
+  // ---- The top's own errors: ERR_TOP ---------------------------------------------------------
+  // Sticky, and a clear in the cycle of a new error leaves it set (docs/framing.md section 2).
+  wire       uart_lost = uart_push_q && uart_full_i;
+  wire [10:0] top_err_set = ({10'd0, streak_lost_i} << REG_ERR_TOP_STREAK_LOST_LSB) |
+                            ({10'd0, uart_lost} << REG_ERR_TOP_UART_LOST_LSB) |
+                            ({10'd0, cnt_list_lost_i} << REG_ERR_TOP_LIST_LOST_LSB) |
+                            {6'd0, cam_err_i};
+  reg  [10:0] err_top_q;
+  always @(posedge clk) begin
+    if (rst) err_top_q <= 11'd0;
+    else     err_top_q <= (err_clear_q[REG_ERR_CLEAR_TOP_LSB] ? 11'd0 : err_top_q) | top_err_set;
+  end
+
   // ---- Interrupts ---------------------------------------------------------------------------
   reg  [5:0] irq_q, irq_d;
   // An error register that goes from clear to set raises ERROR (its bits are sticky).
-  reg  [3:0] err_seen_q;
-  wire [3:0] err_now  = {|err_pq_i, |err_streak_i, |err_tm_i, |err_harris_i};
+  reg  [4:0] err_seen_q;
+  wire [4:0] err_now  = {|err_top_q, |err_pq_i, |err_streak_i, |err_tm_i, |err_harris_i};
   wire       err_rise = |(err_now & ~err_seen_q);
 
   always @(*) begin
@@ -343,7 +358,7 @@ module helios_regs #(
   always @(posedge clk) begin
     if (rst) begin
       irq_q      <= 6'd0;
-      err_seen_q <= 4'd0;
+      err_seen_q <= 5'd0;
     end else begin
       irq_q      <= irq_d;
       err_seen_q <= err_now;
@@ -352,7 +367,7 @@ module helios_regs #(
 
   // ---- Counters -----------------------------------------------------------------------------
   reg [31:0] cnt_frames_q, cnt_features_q, cnt_pairs_q, cnt_tm_dropped_q, cnt_streaks_q;
-  reg [31:0] cnt_cam_stall_q, cnt_list_lost_q;
+  reg [31:0] cnt_cam_stall_q, cnt_list_lost_q, cnt_cam_errors_q, cnt_uart_lost_q;
 
   function [31:0] sat_add(input [31:0] a, input [31:0] b);
     reg [32:0] s;
@@ -371,6 +386,8 @@ module helios_regs #(
       cnt_streaks_q    <= 32'd0;
       cnt_cam_stall_q  <= 32'd0;
       cnt_list_lost_q  <= 32'd0;
+      cnt_cam_errors_q <= 32'd0;
+      cnt_uart_lost_q  <= 32'd0;
     end else begin
       cnt_frames_q     <= sat_add(cnt_frames_q, {31'd0, cnt_frame_i});
       cnt_features_q   <= sat_add(cnt_features_q, {13'd0, cnt_features_i});
@@ -379,6 +396,8 @@ module helios_regs #(
       cnt_streaks_q    <= sat_add(cnt_streaks_q, {31'd0, cnt_streak_i});
       cnt_cam_stall_q  <= sat_add(cnt_cam_stall_q, {31'd0, cnt_cam_stall_i});
       cnt_list_lost_q  <= sat_add(cnt_list_lost_q, {31'd0, cnt_list_lost_i});
+      cnt_cam_errors_q <= sat_add(cnt_cam_errors_q, {31'd0, |cam_err_i});
+      cnt_uart_lost_q  <= sat_add(cnt_uart_lost_q, {31'd0, uart_lost});
     end
   end
 
@@ -439,6 +458,7 @@ module helios_regs #(
         REG_ERR_STREAK:       rd_data = {27'd0, err_streak_i};
         REG_ERR_PQ:           rd_data = {29'd0, err_pq_i};
         REG_ERR_CLEAR:        rd_data = 32'd0;
+        REG_ERR_TOP:          rd_data = {21'd0, err_top_q};
         REG_CNT_FRAMES:       rd_data = cnt_frames_q;
         REG_CNT_FEATURES:     rd_data = cnt_features_q;
         REG_CNT_PAIRS:        rd_data = cnt_pairs_q;
@@ -449,6 +469,8 @@ module helios_regs #(
         REG_CNT_CAM_STALL:    rd_data = cnt_cam_stall_q;
         REG_CNT_CLEAR:        rd_data = 32'd0;
         REG_CNT_LIST_LOST:    rd_data = cnt_list_lost_q;
+        REG_CNT_CAM_ERRORS:   rd_data = cnt_cam_errors_q;
+        REG_CNT_UART_LOST:    rd_data = cnt_uart_lost_q;
         REG_LIST_DATA: begin
           rd_data  = list_data_i;
           rd_err   = (list_level_i == 8'd0);
@@ -488,10 +510,10 @@ module helios_regs #(
         REG_HARRIS_FEATURES, REG_PQ_MIN_DIST, REG_TM_SEARCH_DX, REG_TM_SEARCH_DY,
         REG_PAIRS_COUNT, REG_PAIRS_DROPPED, REG_PAIRS_ADDR, REG_PAIRS_LOST, REG_PAIRS_FRAME,
         REG_ERR_HARRIS,
-        REG_ERR_TM, REG_ERR_STREAK, REG_ERR_PQ, REG_ERR_CLEAR, REG_CNT_FRAMES,
+        REG_ERR_TM, REG_ERR_STREAK, REG_ERR_PQ, REG_ERR_CLEAR, REG_ERR_TOP, REG_CNT_FRAMES,
         REG_CNT_FEATURES, REG_CNT_PAIRS, REG_CNT_TM_DROPPED, REG_CNT_TM_OVERFLOW,
         REG_CNT_STREAKS, REG_CNT_STREAK_DROPPED, REG_CNT_CAM_STALL, REG_CNT_CLEAR,
-        REG_CNT_LIST_LOST, REG_LIST_DATA, REG_LIST_LEVEL, REG_STREAK_DATA, REG_STREAK_END,
+        REG_CNT_LIST_LOST, REG_CNT_CAM_ERRORS, REG_CNT_UART_LOST, REG_LIST_DATA, REG_LIST_LEVEL, REG_STREAK_DATA, REG_STREAK_END,
         REG_STREAK_END_WORDS, REG_STREAK_LEVEL, REG_UART_TX, REG_UART_STATUS,
         REG_UART_DIV: wr_err = 1'b0;
         default:      wr_err = 1'b1;
@@ -526,7 +548,7 @@ module helios_regs #(
   assign pq_min_dist_o      = dist_q[10:0];
   assign search_dx_o        = dx_q[10:0];
   assign search_dy_o        = dy_q[9:0];
-  assign err_clear_o        = err_clear_q;
+  assign err_clear_o        = err_clear_q[3:0];
   assign uart_div_o         = div_q[15:0];
   assign irq_o              = |(irq_q & irq_en_q[5:0]);
   assign list_pop_o         = list_pop;

@@ -25,7 +25,7 @@ localparam integer REG_VERSION_PATCH_W = 16;
 localparam [15:0] REG_VERSION_PATCH_RST = 16'd0;
 localparam integer REG_VERSION_MINOR_LSB = 16;
 localparam integer REG_VERSION_MINOR_W = 8;
-localparam [7:0] REG_VERSION_MINOR_RST = 8'd0;
+localparam [7:0] REG_VERSION_MINOR_RST = 8'd1;
 localparam integer REG_VERSION_MAJOR_LSB = 24;
 localparam integer REG_VERSION_MAJOR_W = 8;
 localparam [7:0] REG_VERSION_MAJOR_RST = 8'd1;
@@ -267,6 +267,24 @@ localparam [0:0] REG_ERR_CLEAR_STREAK_RST = 1'd0;
 localparam integer REG_ERR_CLEAR_PQ_LSB = 3;
 localparam integer REG_ERR_CLEAR_PQ_W = 1;
 localparam [0:0] REG_ERR_CLEAR_PQ_RST = 1'd0;
+localparam integer REG_ERR_CLEAR_TOP_LSB = 4;
+localparam integer REG_ERR_CLEAR_TOP_W = 1;
+localparam [0:0] REG_ERR_CLEAR_TOP_RST = 1'd0;
+
+// ERR_TOP (RO): the top's own sticky errors: camera stream, lost lists, lost UART bytes
+localparam integer REG_ERR_TOP = 'h114;
+localparam integer REG_ERR_TOP_CAMERA_LSB = 0;
+localparam integer REG_ERR_TOP_CAMERA_W = 5;
+localparam [4:0] REG_ERR_TOP_CAMERA_RST = 5'd0;
+localparam integer REG_ERR_TOP_LIST_LOST_LSB = 8;
+localparam integer REG_ERR_TOP_LIST_LOST_W = 1;
+localparam [0:0] REG_ERR_TOP_LIST_LOST_RST = 1'd0;
+localparam integer REG_ERR_TOP_UART_LOST_LSB = 9;
+localparam integer REG_ERR_TOP_UART_LOST_W = 1;
+localparam [0:0] REG_ERR_TOP_UART_LOST_RST = 1'd0;
+localparam integer REG_ERR_TOP_STREAK_LOST_LSB = 10;
+localparam integer REG_ERR_TOP_STREAK_LOST_W = 1;
+localparam [0:0] REG_ERR_TOP_STREAK_LOST_RST = 1'd0;
 
 // CNT_FRAMES (RO): camera frames taken
 localparam integer REG_CNT_FRAMES = 'h120;
@@ -304,7 +322,7 @@ localparam integer REG_CNT_STREAKS_COUNT_LSB = 0;
 localparam integer REG_CNT_STREAKS_COUNT_W = 32;
 localparam [31:0] REG_CNT_STREAKS_COUNT_RST = 32'd0;
 
-// CNT_STREAK_DROPPED (RO): streak words lost to full FIFOs
+// CNT_STREAK_DROPPED (RO): streak words lost to full FIFOs: the color path's and STREAK_DATA's
 localparam integer REG_CNT_STREAK_DROPPED = 'h138;
 localparam integer REG_CNT_STREAK_DROPPED_COUNT_LSB = 0;
 localparam integer REG_CNT_STREAK_DROPPED_COUNT_W = 24;
@@ -327,6 +345,18 @@ localparam integer REG_CNT_LIST_LOST = 'h144;
 localparam integer REG_CNT_LIST_LOST_COUNT_LSB = 0;
 localparam integer REG_CNT_LIST_LOST_COUNT_W = 32;
 localparam [31:0] REG_CNT_LIST_LOST_COUNT_RST = 32'd0;
+
+// CNT_CAM_ERRORS (RO): camera beats that broke a framing rule (ERR_TOP.CAMERA)
+localparam integer REG_CNT_CAM_ERRORS = 'h148;
+localparam integer REG_CNT_CAM_ERRORS_COUNT_LSB = 0;
+localparam integer REG_CNT_CAM_ERRORS_COUNT_W = 32;
+localparam [31:0] REG_CNT_CAM_ERRORS_COUNT_RST = 32'd0;
+
+// CNT_UART_LOST (RO): UART_TX writes lost to a full byte queue
+localparam integer REG_CNT_UART_LOST = 'h14c;
+localparam integer REG_CNT_UART_LOST_COUNT_LSB = 0;
+localparam integer REG_CNT_UART_LOST_COUNT_W = 32;
+localparam [31:0] REG_CNT_UART_LOST_COUNT_RST = 32'd0;
 
 // LIST_DATA (RO, pop): priority-queue lists
 localparam integer REG_LIST_DATA = 'h180;

@@ -120,6 +120,7 @@ module helios_top #(
   wire        cnt_streak;
   wire [23:0] streak_dropped;
   wire        cnt_list_lost;
+  wire        cnt_streak_lost;
 
   wire [31:0] list_data, streak_data, streak_end;
   wire [7:0]  list_level;
@@ -203,6 +204,8 @@ module helios_top #(
     .streak_dropped_i  (streak_dropped),
     .cnt_cam_stall_i   (s_axis_cam_tvalid && !s_axis_cam_tready),
     .cnt_list_lost_i   (cnt_list_lost),
+    .cam_err_i         (cam_err_beat),
+    .streak_lost_i     (cnt_streak_lost),
     .list_data_i       (list_data),
     .list_level_i      (list_level),
     .list_pop_o        (list_pop),
@@ -238,32 +241,46 @@ module helios_top #(
   wire        cam_fork_in_ready;
   assign s_axis_cam_tready = cam_fork_in_ready && !core_rst;
   wire        cam_hs = s_axis_cam_tvalid && s_axis_cam_tready;
-  reg         cam_active_q;
-  reg  [9:0]  cam_lines_q;     // lines of the current frame taken
-  reg  [9:0]  cam_height_q;    // its height, sampled with its first pixel
-  wire [9:0]  cam_height_in = (height < 10'd1) ? 10'd1 : height;
-  wire        cam_sof       = cam_hs && s_axis_cam_tuser;
-  wire [9:0]  cam_lines_now = cam_sof ? 10'd0 : cam_lines_q;
-  wire [9:0]  cam_h_now     = cam_sof ? cam_height_in : cam_height_q;
-  wire        cam_eof       = cam_hs && s_axis_cam_tlast && (cam_active_q || cam_sof) &&
-                              (cam_lines_now + 10'd1 == cam_h_now);
+  // The camera stream framed by the rules every core follows (docs/framing.md): the top's own
+  // frame (STATUS.CAM_ACTIVE, FRAME_DONE at the frame's W * H-th pixel, never at a tlast a
+  // broken stream may not send) and its errors. With err_clear_i held high the framer's flags
+  // are the errors of the previous beat alone; helios_regs keeps them sticky (ERR_TOP.CAMERA)
+  // and counts the beats (CNT_CAM_ERRORS). The limits are the system's: 8 x 8 (the template)
+  // to MAX_W x MAX_H.
+  wire                   cam_pixel, cam_frame_end, cam_sof;
+  wire [FRAME_ERR_W-1:0] cam_err_beat;
 
-  always @(posedge clk) begin
-    if (core_rst) begin
-      cam_active_q <= 1'b0;
-      cam_lines_q  <= 10'd0;
-      cam_height_q <= 10'd1;
-    end else begin
-      if (cam_sof) cam_height_q <= cam_height_in;
-      if (cam_hs && s_axis_cam_tlast) cam_lines_q <= cam_lines_now + 10'd1;
-      else if (cam_sof) cam_lines_q <= 10'd0;
-      if (cam_eof) cam_active_q <= 1'b0;
-      else if (cam_sof) cam_active_q <= 1'b1;
-    end
-  end
+  raster_framer #(
+    .MIN_W(8),
+    .MIN_H(8),
+    .MAX_W(MAX_W),
+    .MAX_H(MAX_H)
+  ) u_cam_framer (
+    .clk        (clk),
+    .rst        (core_rst),
+    .beat_i     (cam_hs),
+    .tuser_i    (s_axis_cam_tuser),
+    .tlast_i    (s_axis_cam_tlast),
+    .width_i    (width),
+    .height_i   (height),
+    .err_clear_i(1'b1),
+    .in_frame_o (cam_active),
+    .next_x_o   (),
+    .next_y_o   (),
+    .start_o    (cam_sof),
+    .cut_o      (),
+    .pixel_o    (cam_pixel),
+    .x_o        (),
+    .y_o        (),
+    .x_last_o   (),
+    .y_last_o   (),
+    .eol_o      (),
+    .eof_o      (cam_frame_end),
+    .frame_err_o(cam_err_beat)
+  );
 
-  assign cam_active = cam_active_q;
-  assign cnt_frame  = cam_sof;
+  wire cam_eof = cam_pixel && cam_frame_end;
+  assign cnt_frame = cam_sof;
 
   wire [1:0]  cam_fork_valid, cam_fork_ready;
   wire [15:0] cam_fork_data;
@@ -696,6 +713,7 @@ module helios_top #(
 
   wire [31:0] st_data;
   wire        st_valid, st_ready, st_last, st_user;
+  wire [OVERFLOW_COUNT_W-1:0] color_dropped;
   wire [FRAME_ERR_W-1:0] streak_frame_err;
 
   color_path #(
@@ -727,30 +745,74 @@ module helios_top #(
     .err_clear_i  (err_clear[REG_ERR_CLEAR_STREAK_LSB]),
     .frame_err_o  (streak_frame_err),
     .overflow_o      (),
-    .overflow_count_o(streak_dropped)
+    .overflow_count_o(color_dropped)
   );
 
   assign err_streak = streak_frame_err;
   wire unused_streak_user = st_user;  // frames are delimited by the end words
 
   // Records into STREAK_DATA; each frame end, with the number of that frame's records waiting
-  // there, into STREAK_END. A full STREAK_DATA makes the streak finder drop (and count) records;
-  // it never holds the camera.
+  // there, into STREAK_END. The color path is never held back: software reads records only
+  // once their frame's end is announced, so a stall on a full STREAK_DATA would keep that end
+  // from ever arriving. A frame is taken only if STREAK_END has room for its end when its first
+  // word arrives (ends leave only when software reads them, so the room stays), else it is
+  // dropped whole (ERR_TOP.STREAK_LOST); a record that finds STREAK_DATA full is dropped and
+  // marks its frame's end DROPPED. Every word lost here is counted with the color path's own
+  // (CNT_STREAK_DROPPED).
   wire [STREAK_FIFO_LOG2:0] rec_fill;
   wire                      rec_full, end_full;
   wire [3:0]                end_fill;
   reg  [15:0]               frame_recs_q;
-  wire rec_push = st_valid && !st_last && !rec_full;
-  wire end_push = st_valid && st_last && !end_full;
+  reg                       st_first_q;  // the next word is a frame's first
+  reg                       st_keep_q;   // the frame in progress is taken
+  reg                       st_cut_q;    // a record of it was dropped here
+  wire st_keep  = st_first_q ? !end_full : st_keep_q;
+  wire rec_push = st_valid && !st_last && st_keep && !rec_full;
+  wire end_push = st_valid && st_last && st_keep;
+  wire st_lost  = st_valid && !rec_push && !end_push;
 
-  assign st_ready = st_last ? !end_full : !rec_full;
+  assign st_ready = 1'b1;
+
+  always @(posedge clk) begin
+    if (core_rst) begin
+      st_first_q <= 1'b1;
+      st_keep_q  <= 1'b0;
+      st_cut_q   <= 1'b0;
+    end else if (st_valid) begin
+      st_first_q <= st_last;
+      st_keep_q  <= st_keep;
+      st_cut_q   <= !st_last && ((st_first_q ? 1'b0 : st_cut_q) || (st_keep && rec_full));
+    end
+  end
 
   always @(posedge clk) begin
     if (core_rst || end_push) frame_recs_q <= 16'd0;
     else if (rec_push) frame_recs_q <= frame_recs_q + 16'd1;
   end
 
-  assign cnt_streak = rec_push;
+  assign cnt_streak       = rec_push;
+  assign cnt_streak_lost  = st_valid && st_first_q && !st_keep;
+
+  // The losses here, counted as the color path counts its own; the register shows the sum.
+  wire [OVERFLOW_COUNT_W-1:0] top_streak_dropped;
+
+  overflow_counter #(
+    .LOST_W(1)
+  ) u_streak_lost (
+    .clk       (clk),
+    .rst       (core_rst),
+    .lost_i    (st_lost),
+    .clear_i   (err_clear[REG_ERR_CLEAR_STREAK_LSB]),
+    .overflow_o(),
+    .count_o   (top_streak_dropped)
+  );
+
+  wire [OVERFLOW_COUNT_W:0] dropped_sum = {1'b0, color_dropped} + {1'b0, top_streak_dropped};
+  assign streak_dropped = dropped_sum[OVERFLOW_COUNT_W] ? {OVERFLOW_COUNT_W{1'b1}}
+                                                        : dropped_sum[OVERFLOW_COUNT_W-1:0];
+
+  // The end word, DROPPED also when a record of the frame was lost here.
+  wire [31:0] end_word = st_data | ({31'd0, st_cut_q} << STREAK_END_DROPPED_LSB);
 
   sync_fifo #(
     .DATA_W    (32),
@@ -774,7 +836,7 @@ module helios_top #(
     .clk      (clk),
     .rst      (core_rst),
     .wr_en_i  (end_push),
-    .wr_data_i({frame_recs_q, st_data}),
+    .wr_data_i({frame_recs_q, end_word}),
     .rd_en_i  (streak_end_pop),
     .rd_data_o({streak_end_words, streak_end}),
     .empty_o  (),

@@ -9,7 +9,8 @@
 // words per row from the word holding x - 3, then the search words covering the valid
 // windows only (the area's x start is aligned down to a word, the thesis's 4-byte boundary).
 // Each read carries a tag (TM_TAG_*) that steers its word into the right PE on return. A
-// frame's marker leaves once every job of the frame has been collected.
+// frame's marker leaves once every job of the frame has been collected and its images are
+// as ready as a feature's would have to be.
 module tm_fetch #(
   parameter integer P = 4 // processing elements, 1..8
 ) (
@@ -172,8 +173,10 @@ module tm_fetch #(
       S_HEAD: begin
         if (!fifo_empty_i) begin
           if (head_marker_i) begin
-            // The frame ends once every job of it has been collected.
-            if (outst_q == 4'd0 && !out_full_i) begin
+            // The frame ends once every job of it has been collected, and never before its
+            // search image has begun: a frame without features would otherwise announce the
+            // next image's (empty) list before that image exists.
+            if (outst_q == 4'd0 && !out_full_i && tmpl_ready && srch_started) begin
               mark_push = 1'b1;
               fifo_pop  = 1'b1;
               f_d       = f_next;

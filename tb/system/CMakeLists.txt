@@ -11,3 +11,10 @@ target_link_libraries(test_system_rtl PRIVATE helios_tb_system helios_tb_tm heli
     helios_golden_color helios_data opencv_imgproc opencv_imgcodecs helios_tb_gtest
     helios_model_Vhelios_top)
 gtest_discover_tests(test_system_rtl NO_PRETTY_VALUES PROPERTIES LABELS system DISCOVERY_TIMEOUT 60)
+
+# Faults (docs/robustness.md): broken camera streams, soft resets in mid-work, full FIFOs.
+add_executable(test_system_fault tests/test_system_fault.cpp)
+target_link_libraries(test_system_fault PRIVATE helios_tb_system helios_golden_system
+    helios_golden_tm helios_data opencv_imgproc opencv_imgcodecs helios_tb_gtest)
+gtest_discover_tests(test_system_fault NO_PRETTY_VALUES PROPERTIES LABELS system-fault
+    DISCOVERY_TIMEOUT 60)

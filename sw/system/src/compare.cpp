@@ -137,6 +137,7 @@ void hardware(Diff& d, const HardwareFrame& a, const HardwareFrame& b) {
             uint32_t{b.status.streak_frame_err});
     d.field("status", "tm_overflow", a.status.tm_overflow, b.status.tm_overflow);
     d.field("status", "streak_dropped", a.status.streak_dropped, b.status.streak_dropped);
+    d.field("status", "top_err", uint32_t{a.status.top_err}, uint32_t{b.status.top_err});
 }
 
 void hover(Diff& d, const HoverRecord& a, const HoverRecord& b) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +36,7 @@ struct RtlDevice::Impl {
         sim.add(sram);
         sim.add(bus);
         sim.add(uart);
+        if (o.sram_junk) sram.power_up_junk();
         sim.reset();
     }
 
@@ -64,6 +66,42 @@ struct RtlDevice::Impl {
         bus.forget(id);
     }
 
+    // The pair list PAIRS_* announce, read from SRAM through software's own memory port.
+    sw::system::PairList read_pairs() {
+        sw::system::PairList list;
+        const uint32_t count = read(hr::kPairsCount);
+        list.dropped = read(hr::kPairsDropped);
+        const uint32_t base = read(hr::kPairsAddr);
+        const uint32_t kept = std::min(count, formats::sram::kPairsPerBank);
+        for (uint32_t i = 0; i < kept; ++i) {
+            std::array<uint32_t, formats::sram::kPairWords> w{};
+            for (uint32_t j = 0; j < w.size(); ++j)
+                w[j] = sram.word(base + i * formats::sram::kPairWords + j);
+            list.pairs.push_back(formats::sram::unpack_pair(w));
+        }
+        return list;
+    }
+    // The oldest whole list in LIST_DATA (lists go in whole or not at all).
+    std::vector<formats::Feature> read_list() {
+        std::vector<formats::Feature> entries;
+        for (;;) {
+            const uint32_t w = read(hr::kListData);
+            if (formats::pq::kHarrisLayout.is_marker(w)) return entries;
+            entries.push_back(formats::pq::kHarrisLayout.unpack(w));
+        }
+    }
+    // The oldest frame end in STREAK_END and the records queued ahead of any later frame's.
+    sw::color::StreakFrame read_streak_frame() {
+        sw::color::StreakFrame f;
+        const uint32_t end = read(hr::kStreakEnd);
+        f.count = static_cast<uint32_t>(hr::StreakEndCount::get(end));
+        f.dropped = hr::StreakEndDropped::get(end) != 0;
+        const uint32_t words = read(hr::kStreakEndWords);
+        for (uint32_t i = 0; i < words; ++i)
+            f.streaks.push_back(formats::color::unpack_streak(read(hr::kStreakData)));
+        return f;
+    }
+
     RtlDeviceOptions opt;
     Sim<Vhelios_top> sim;
     AxisSource<SData> camera;
@@ -74,7 +112,17 @@ struct RtlDevice::Impl {
     uint64_t frames = 0;              // process() calls
     uint64_t hw_frames = 0;           // frames since the hardware's last (soft) reset
     uint64_t reads = 0;
+    std::optional<Settings> mid_frame;  // to write in the middle of the next frame
+    bool after_fault = false;           // the next frame's list matches a broken frame into it
+    bool cut_pending = false;           // the next frame's tuser cuts a frame a fault left open
+    // Results of that cut frame the next frame must skip, one of each kind it produces.
+    unsigned skip_features = 0, skip_lists = 0, skip_streaks = 0;
 };
+
+// Every ERR_CLEAR bit: the four cores' flags and counts and ERR_TOP.
+constexpr uint32_t kErrClearAll = static_cast<uint32_t>(
+    hr::ErrClearHarris::put(1) | hr::ErrClearTm::put(1) | hr::ErrClearStreak::put(1) |
+    hr::ErrClearPq::put(1) | hr::ErrClearTop::put(1));
 
 RtlDevice::RtlDevice(RtlDeviceOptions options) : impl_(std::make_unique<Impl>(options)) {
     // Every cause interrupts; software reads IRQ_STATUS to see which.
@@ -133,9 +181,26 @@ void RtlDevice::configure(const Settings& s) {
 }
 
 HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
+    return run_frame(rgb565, nullptr);
+}
+
+HardwareFrame RtlDevice::process_with_tlast_faults(std::span<const uint16_t> rgb565,
+                                                   const std::vector<size_t>& flip) {
+    HardwareFrame out = run_frame(rgb565, &flip);
+    impl_->write(hr::kErrClear, kErrClearAll);
+    return out;
+}
+
+void RtlDevice::configure_in_mid_frame(const Settings& settings) {
+    sw::system::validate(settings);
+    impl_->mid_frame = settings;
+}
+
+HardwareFrame RtlDevice::run_frame(std::span<const uint16_t> rgb565,
+                                   const std::vector<size_t>* flip) {
     Impl& d = *impl_;
     if (!d.written) configure(Settings{});
-    const Settings& s = *d.written;
+    const Settings s = *d.written;
     if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height))
         throw std::invalid_argument("rtl device: frame of " + std::to_string(rgb565.size()) +
                                     " pixels for a " + std::to_string(s.width) + "x" +
@@ -144,6 +209,10 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     const uint64_t hk = d.hw_frames++;
     if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
+    followed_fault_ = d.after_fault;
+    cut_a_fault_ = d.cut_pending;
+    d.after_fault = false;
+    d.cut_pending = false;
 
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
     // The matcher sees every frame (docs/system.md): list n matches frame n-1 into frame n.
@@ -157,70 +226,90 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     out.index = k;
     d.reads = 0;
     const size_t starts_before = d.camera.user_cycles().size();
-    d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
+    const size_t w = static_cast<size_t>(s.width);
+    for (size_t i = 0; i < rgb565.size(); ++i) {
+        bool last = (i + 1) % w == 0;
+        if (flip && std::find(flip->begin(), flip->end(), i) != flip->end()) last = !last;
+        d.camera.push(Beat{rgb565[i], last, i == 0});
+    }
+    const uint64_t sent_before = d.camera.sent();
     const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
+    const auto left = [&] {
+        return deadline > d.sim.cycle() ? deadline - d.sim.cycle() : 0;
+    };
+    if (d.mid_frame) {
+        // Software writes the next frame's settings while this one streams in.
+        const uint64_t half = sent_before - rgb565.size() + rgb565.size() / 2;
+        if (!d.sim.run_until([&] { return d.camera.sent() >= half; }, left()))
+            throw std::runtime_error("rtl device: frame " + std::to_string(k) +
+                                     " stopped before its middle");
+        const Settings next = *d.mid_frame;
+        d.mid_frame.reset();
+        configure(next);
+    }
 
     while (want_pairs || want_list || want_streaks || want_features || want_frame) {
         auto& dut = d.sim.dut();
-        if (!dut.irq_o && !d.sim.run_until([&] { return d.sim.dut().irq_o != 0; },
-                                           deadline > d.sim.cycle() ? deadline - d.sim.cycle() : 0))
+        if (!dut.irq_o && !d.sim.run_until([&] { return d.sim.dut().irq_o != 0; }, left()))
             throw std::runtime_error("rtl device: frame " + std::to_string(k) +
                                      " not finished within " + std::to_string(d.opt.watchdog) +
-                                     " cycles");
+                                     " cycles; waiting for" + (want_frame ? " frame" : "") +
+                                     (want_features ? " features" : "") +
+                                     (want_pairs ? " pairs" : "") + (want_list ? " list" : "") +
+                                     (want_streaks ? " streaks" : ""));
         const uint32_t cause = d.read(hr::kIrqStatus);
         d.write(hr::kIrqStatus, cause);
         if (hr::IrqFrameDone::get(cause)) want_frame = false;
         if (hr::IrqFeaturesDone::get(cause)) {
-            out.features = d.read(hr::kHarrisFeatures);
-            want_features = false;
+            // The frame a fault left open ends (cut by this frame's tuser) before this one.
+            if (d.skip_features > 0) {
+                --d.skip_features;
+            } else {
+                out.features = d.read(hr::kHarrisFeatures);
+                want_features = false;
+            }
         }
         // A list of an earlier frame (one the priority queue served) is not this frame's.
         if (hr::IrqPairsDone::get(cause) && want_pairs && d.read(hr::kPairsFrame) == hk) {
-            sw::system::PairList list;
-            const uint32_t count = d.read(hr::kPairsCount);
-            list.dropped = d.read(hr::kPairsDropped);
-            const uint32_t base = d.read(hr::kPairsAddr);
-            const uint32_t kept = std::min(count, formats::sram::kPairsPerBank);
-            // Software reads the pairs from SRAM through its own memory port.
-            for (uint32_t i = 0; i < kept; ++i) {
-                std::array<uint32_t, formats::sram::kPairWords> w{};
-                for (uint32_t j = 0; j < w.size(); ++j)
-                    w[j] = d.sram.word(base + i * formats::sram::kPairWords + j);
-                list.pairs.push_back(formats::sram::unpack_pair(w));
-            }
-            out.pairs = std::move(list);
+            out.pairs = d.read_pairs();
             want_pairs = false;
         }
         if (hr::IrqListReady::get(cause)) {
-            std::vector<formats::Feature> entries;
-            for (;;) {
-                const uint32_t w = d.read(hr::kListData);
-                if (formats::pq::kHarrisLayout.is_marker(w)) break;
-                entries.push_back(formats::pq::kHarrisLayout.unpack(w));
+            // Every whole list waiting, oldest first; a cut frame's comes before this one's.
+            while (d.read(hr::kListLevel) > 0) {
+                std::vector<formats::Feature> entries = d.read_list();
+                if (d.skip_lists > 0) {
+                    --d.skip_lists;
+                    continue;
+                }
+                out.list = std::move(entries);
+                want_list = false;
             }
-            out.list = std::move(entries);
-            want_list = false;
         }
         if (hr::IrqStreaksReady::get(cause)) {
             while (hr::StreakLevelEnds::get(d.read(hr::kStreakLevel)) > 0) {
-                sw::color::StreakFrame f;
-                const uint32_t end = d.read(hr::kStreakEnd);
-                f.count = static_cast<uint32_t>(hr::StreakEndCount::get(end));
-                f.dropped = hr::StreakEndDropped::get(end) != 0;
-                const uint32_t words = d.read(hr::kStreakEndWords);
-                for (uint32_t i = 0; i < words; ++i)
-                    f.streaks.push_back(formats::color::unpack_streak(d.read(hr::kStreakData)));
+                sw::color::StreakFrame f = d.read_streak_frame();
+                if (d.skip_streaks > 0) {
+                    --d.skip_streaks;
+                    continue;
+                }
                 out.streaks = std::move(f);
+                want_streaks = false;
             }
-            want_streaks = false;
         }
     }
+    // Everything announced was this frame's: nothing of an earlier one may be left behind.
+    if (d.read(hr::kListLevel) != 0 || d.read(hr::kStreakLevel) != 0)
+        throw std::runtime_error("rtl device: frame " + std::to_string(k) +
+                                 " left results of another frame in LIST_DATA / STREAK_DATA");
 
     out.status.harris_frame_err = static_cast<uint8_t>(d.read(hr::kErrHarris));
     out.status.tm_frame_err = static_cast<uint8_t>(hr::ErrFrame::get(d.read(hr::kErrTm)));
     out.status.streak_frame_err = static_cast<uint8_t>(d.read(hr::kErrStreak));
     out.status.tm_overflow = d.read(hr::kCntTmOverflow);
     out.status.streak_dropped = d.read(hr::kCntStreakDropped);
+    out.status.top_err = static_cast<uint16_t>(d.read(hr::kErrTop));
+    if (cut_a_fault_) d.write(hr::kErrClear, kErrClearAll);
 
     const uint64_t start = d.camera.user_cycles().at(starts_before);
     stats_.cycles = d.sim.cycle() - start;
@@ -232,25 +321,158 @@ HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
     return out;
 }
 
+FaultReport RtlDevice::inject_camera(const std::vector<Beat>& beats) {
+    Impl& d = *impl_;
+    if (!d.written) configure(Settings{});
+    const Settings s = *d.written;
+    FaultReport r;
+    for (const Beat& b : beats) {
+        d.camera.push(b);
+        if (b.user) ++r.frames;
+    }
+    if (!d.sim.run_until([&] { return d.camera.idle(); }, d.opt.watchdog))
+        throw std::runtime_error("rtl device: the camera's broken beats were not taken");
+    // Software takes every result the broken frames bring and drops it, until the hardware
+    // has been quiet for a while (a frame's worth of Harris flush and matching).
+    const uint64_t quiet = 8ull * static_cast<uint64_t>(s.width) * s.height + 200'000;
+    const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
+    for (;;) {
+        const uint64_t until = d.sim.cycle() + quiet;
+        d.sim.run_until([&] { return d.sim.dut().irq_o != 0 || d.sim.cycle() >= until; },
+                        quiet + 1);
+        if (!d.sim.dut().irq_o) break;
+        if (d.sim.cycle() > deadline)
+            throw std::runtime_error("rtl device: the hardware never settled after broken beats");
+        const uint32_t cause = d.read(hr::kIrqStatus);
+        d.write(hr::kIrqStatus, cause);
+        while (d.read(hr::kListLevel) > 0) d.read_list();
+        while (hr::StreakLevelEnds::get(d.read(hr::kStreakLevel)) > 0) d.read_streak_frame();
+    }
+    r.left_open = hr::StatusCamActive::get(d.read(hr::kStatus)) != 0;
+    r.err_harris = d.read(hr::kErrHarris);
+    r.err_tm = d.read(hr::kErrTm);
+    r.err_streak = d.read(hr::kErrStreak);
+    r.err_pq = d.read(hr::kErrPq);
+    r.err_top = d.read(hr::kErrTop);
+    r.cam_errors = d.read(hr::kCntCamErrors);
+    d.write(hr::kErrClear, kErrClearAll);
+    d.write(hr::kIrqStatus, 0x3F);
+    d.write(hr::kCntClear, 1);
+    d.hw_frames += r.frames;
+    d.after_fault = true;
+    if (r.left_open) {
+        // The open frame's results arrive during the next frame, ahead of its own.
+        d.cut_pending = true;
+        d.skip_features = 1;
+        d.skip_lists = s.features == sw::system::FeatureSource::kPriorityQueue ? 1 : 0;
+        d.skip_streaks = s.color_enable ? 1 : 0;
+    }
+    if (!d.sram.ok() && !d.opt.sram_junk) throw std::runtime_error("rtl device: " + d.sram.error());
+    return r;
+}
+
 void RtlDevice::abort_frame(std::span<const uint16_t> rgb565, size_t pixels) {
+    abort(rgb565, AbortPoint::kMidFrame, pixels);
+}
+
+bool RtlDevice::abort(std::span<const uint16_t> rgb565, AbortPoint point, size_t pixels) {
     Impl& d = *impl_;
     if (!d.written) configure(Settings{});
     const Settings& s = *d.written;
-    if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height) ||
-        pixels == 0 || pixels >= rgb565.size())
-        throw std::invalid_argument("rtl device: abort_frame needs a part of a whole frame");
-    for (size_t i = 0; i < pixels; ++i)
+    const size_t n = rgb565.size();
+    if (n != static_cast<size_t>(s.width) * static_cast<size_t>(s.height) ||
+        (point == AbortPoint::kMidFrame && (pixels == 0 || pixels >= n)))
+        throw std::invalid_argument(
+            "rtl device: abort needs a whole frame (and for kMidFrame a "
+            "part of it)");
+    const size_t in = point == AbortPoint::kMidFrame ? pixels : n;
+    for (size_t i = 0; i < in; ++i)
         d.camera.push(Beat{rgb565[i], (i + 1) % static_cast<size_t>(s.width) == 0, i == 0});
     if (!d.sim.run_until([&] { return d.camera.idle(); }, d.opt.watchdog))
         throw std::runtime_error("rtl device: the cut frame's pixels were not taken");
+    bool cut_work = true;
+    if (point != AbortPoint::kMidFrame) {
+        // The first announcement of the kind asked for: the frame is in (the matcher starts on
+        // it), or a result software starts to read.
+        const uint32_t want =
+            point == AbortPoint::kMidSearch
+                ? static_cast<uint32_t>(hr::IrqFrameDone::put(1))
+                : static_cast<uint32_t>(hr::IrqListReady::put(1) | hr::IrqStreaksReady::put(1));
+        cut_work = false;
+        const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
+        while (!cut_work && d.sim.cycle() < deadline) {
+            if (!d.sim.run_until([&] { return d.sim.dut().irq_o != 0; }, deadline - d.sim.cycle()))
+                break;
+            const uint32_t cause = d.read(hr::kIrqStatus);
+            d.write(hr::kIrqStatus, cause);
+            if ((cause & want) == 0) continue;
+            cut_work = true;
+            if (point == AbortPoint::kMidReadout) {
+                // Half of what is waiting, then the reset.
+                const uint32_t words = d.read(hr::kListLevel);
+                for (uint32_t i = 0; i < words / 2; ++i) d.read(hr::kListData);
+                const uint32_t recs = hr::StreakLevelRecords::get(d.read(hr::kStreakLevel));
+                for (uint32_t i = 0; i < recs / 2; ++i) d.read(hr::kStreakData);
+            }
+        }
+    }
     d.write(hr::kControl,
             d.read(hr::kControl) | static_cast<uint32_t>(hr::ControlSoftReset::put(1)));
     for (int i = 0; i < 16; ++i) d.sim.tick();
-    d.write(hr::kErrClear, 0xF);
+    d.write(hr::kErrClear, kErrClearAll);
     d.write(hr::kIrqStatus, 0x3F);
     d.write(hr::kCntClear, 1);
     d.hw_frames = 0;
+    d.after_fault = false;
+    d.cut_pending = false;
+    d.skip_features = d.skip_lists = d.skip_streaks = 0;
     ++d.frames;
+    return cut_work;
+}
+
+void RtlDevice::stream_unread(std::span<const uint16_t> rgb565) {
+    Impl& d = *impl_;
+    if (!d.written) configure(Settings{});
+    const Settings& s = *d.written;
+    if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height))
+        throw std::invalid_argument("rtl device: stream_unread needs a whole frame");
+    d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
+    ++d.frames;
+    ++d.hw_frames;
+    bool harris = false;
+    const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
+    while (!harris) {
+        if (!d.sim.run_until([&] { return d.sim.dut().irq_o != 0; },
+                             deadline > d.sim.cycle() ? deadline - d.sim.cycle() : 0))
+            throw std::runtime_error("rtl device: an unread frame never finished");
+        const uint32_t cause = d.read(hr::kIrqStatus);
+        d.write(hr::kIrqStatus, cause);
+        harris = hr::IrqFeaturesDone::get(cause) != 0;
+    }
+    // The priority queue's readout and the streak finder's last words follow Harris's marker.
+    for (int i = 0; i < 2000; ++i) d.sim.tick();
+    d.write(hr::kIrqStatus, 0x3F);
+}
+
+std::vector<formats::Feature> RtlDevice::read_list() {
+    if (impl_->read(hr::kListLevel) == 0) return {};
+    return impl_->read_list();
+}
+
+void RtlDevice::drain_results() {
+    Impl& d = *impl_;
+    while (d.read(hr::kListLevel) > 0) d.read_list();
+    while (hr::StreakLevelEnds::get(d.read(hr::kStreakLevel)) > 0) d.read_streak_frame();
+    while (hr::StreakLevelRecords::get(d.read(hr::kStreakLevel)) > 0) d.read(hr::kStreakData);
+    d.write(hr::kIrqStatus, 0x3F);
+}
+
+void RtlDevice::push_link_unchecked(std::span<const uint8_t> bytes) {
+    for (uint8_t b : bytes) impl_->write(hr::kUartTx, b);
+}
+
+void RtlDevice::idle(uint64_t cycles) {
+    for (uint64_t i = 0; i < cycles; ++i) impl_->sim.tick();
 }
 
 void RtlDevice::send_link(std::span<const uint8_t> bytes) {

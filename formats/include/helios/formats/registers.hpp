@@ -50,7 +50,7 @@ constexpr FieldDesc field(const char* name, uint32_t reset, const char* doc,
 inline constexpr unsigned kAddrBits = 12;         // 4 KiB window
 inline constexpr uint32_t kIdValue = 0x48454C49;  // "HELI"
 inline constexpr uint32_t kVersionMajor = 1;
-inline constexpr uint32_t kVersionMinor = 0;
+inline constexpr uint32_t kVersionMinor = 1;  // 1: ERR_TOP, CNT_CAM_ERRORS, CNT_UART_LOST
 inline constexpr unsigned kMaxColors = 8;
 inline constexpr uint32_t kColorStride = 0x10;
 
@@ -91,6 +91,7 @@ inline constexpr uint32_t kErrTm = 0x104;
 inline constexpr uint32_t kErrStreak = 0x108;
 inline constexpr uint32_t kErrPq = 0x10C;
 inline constexpr uint32_t kErrClear = 0x110;
+inline constexpr uint32_t kErrTop = 0x114;
 inline constexpr uint32_t kCntFrames = 0x120;
 inline constexpr uint32_t kCntFeatures = 0x124;
 inline constexpr uint32_t kCntPairs = 0x128;
@@ -101,6 +102,8 @@ inline constexpr uint32_t kCntStreakDropped = 0x138;
 inline constexpr uint32_t kCntCamStall = 0x13C;
 inline constexpr uint32_t kCntClear = 0x140;
 inline constexpr uint32_t kCntListLost = 0x144;
+inline constexpr uint32_t kCntCamErrors = 0x148;
+inline constexpr uint32_t kCntUartLost = 0x14C;
 inline constexpr uint32_t kListData = 0x180;
 inline constexpr uint32_t kListLevel = 0x184;
 inline constexpr uint32_t kStreakData = 0x190;
@@ -155,6 +158,11 @@ using ErrClearHarris = Field<0, 1>;
 using ErrClearTm = Field<1, 1>;
 using ErrClearStreak = Field<2, 1>;
 using ErrClearPq = Field<3, 1>;
+using ErrClearTop = Field<4, 1>;
+using ErrTopCamera = Field<0, 5>;  // helios::formats::framing layout
+using ErrTopListLost = Field<8, 1>;
+using ErrTopUartLost = Field<9, 1>;
+using ErrTopStreakLost = Field<10, 1>;
 using CntClearAll = Field<0, 1>;
 using ListLevel = Field<0, 8>;
 using StreakEndDropped = Field<31, 1>;
@@ -213,7 +221,7 @@ inline constexpr std::array kIrqFields{
     field<IrqPairsDone>("PAIRS_DONE", 0, "a pair list is in SRAM (PAIRS_*)"),
     field<IrqListReady>("LIST_READY", 0, "a priority-queue list is in LIST_DATA"),
     field<IrqStreaksReady>("STREAKS_READY", 0, "a frame's streaks are in STREAK_*"),
-    field<IrqError>("ERROR", 0, "a sticky error bit of ERR_* was set")};
+    field<IrqError>("ERROR", 0, "an ERR_* register went from 0 to non-zero")};
 inline constexpr std::array kHarrisThresholdFields{
     field<HarrisThreshold>("THRESHOLD", 0, "features need strength > THRESHOLD")};
 inline constexpr std::array kHarrisNmsFields{
@@ -252,21 +260,35 @@ inline constexpr std::array kErrFrameFields{
     field<ErrFrame>("FRAME", 0, "sticky stream errors, docs/framing.md layout")};
 inline constexpr std::array kErrTmFields{
     field<ErrFrame>("FRAME", 0, "sticky image-stream errors, docs/framing.md layout"),
-    field<ErrTmMarkerLost>("MARKER_LOST", 0, "an end-of-frame marker found the FIFO full")};
+    field<ErrTmMarkerLost>("MARKER_LOST", 0,
+                           "an end-of-frame marker found the FIFO full and waited (never lost)")};
 inline constexpr std::array kErrPqFields{field<ErrPq>(
     "FRAME", 0, "sticky {first word without tuser, tuser in mid-frame, zero strength}")};
 inline constexpr std::array kErrClearFields{
     field<ErrClearHarris>("HARRIS", 0, "write 1: clear ERR_HARRIS"),
     field<ErrClearTm>("TM", 0, "write 1: clear ERR_TM and the TM overflow count"),
     field<ErrClearStreak>("STREAK", 0, "write 1: clear ERR_STREAK and the streak drop count"),
-    field<ErrClearPq>("PQ", 0, "write 1: clear ERR_PQ")};
+    field<ErrClearPq>("PQ", 0, "write 1: clear ERR_PQ"),
+    field<ErrClearTop>("TOP", 0, "write 1: clear ERR_TOP")};
+inline constexpr std::array kErrTopFields{
+    field<ErrTopCamera>(
+        "CAMERA", 0,
+        "sticky camera-stream errors, docs/framing.md layout, against FRAME_WIDTH x "
+        "FRAME_HEIGHT and the limits 8 x 8 .. MAX_W x MAX_H"),
+    field<ErrTopListLost>("LIST_LOST", 0, "a priority-queue list was dropped (CNT_LIST_LOST)"),
+    field<ErrTopUartLost>("UART_LOST", 0,
+                          "a UART_TX write found the byte queue full (CNT_UART_LOST)"),
+    field<ErrTopStreakLost>("STREAK_LOST", 0,
+                            "a frame's streaks were dropped whole: STREAK_END had no room for "
+                            "its end when its first word came (CNT_STREAK_DROPPED)")};
 inline constexpr std::array kCounterFields{
     field<Whole>("COUNT", 0, "saturating count since reset or CNT_CLEAR")};
 inline constexpr std::array kTmOverflowFields{field<Field<0, 24>>(
     "COUNT", 0, "the matcher's saturating count; cleared by ERR_CLEAR.TM, not by CNT_CLEAR")};
 inline constexpr std::array kStreakDroppedFields{field<Field<0, 24>>(
     "COUNT", 0,
-    "the streak finder's saturating count; cleared by ERR_CLEAR.STREAK, not CNT_CLEAR")};
+    "streak words the color path and STREAK_DATA lost, saturating; cleared by ERR_CLEAR.STREAK, "
+    "not CNT_CLEAR")};
 inline constexpr std::array kCntClearFields{
     field<CntClearAll>("ALL", 0, "write 1: zero every CNT_* register")};
 inline constexpr std::array kListDataFields{field<Whole>(
@@ -276,7 +298,9 @@ inline constexpr std::array kStreakDataFields{
     field<Whole>("RECORD", 0, "next streak record {color, y, x_start, x_end}")};
 inline constexpr std::array kStreakEndFields{
     field<StreakEndCount>("COUNT", 0, "records the frame had"),
-    field<StreakEndDropped>("DROPPED", 0, "some of them were lost to a full FIFO")};
+    field<StreakEndDropped>("DROPPED", 0,
+                            "some of them were lost to a full FIFO (the color path's or "
+                            "STREAK_DATA)")};
 inline constexpr std::array kStreakEndWordsFields{
     field<StreakEndWords>("WORDS", 0,
                           "records of the frame whose end STREAK_END returned last, queued in "
@@ -350,6 +374,8 @@ inline constexpr auto kRegisters = [] {
                 "streak finder frame_err_o"},
         RegDesc{"ERR_PQ", kErrPq, Access::kRO, kErrPqFields, "priority queue frame_err_o"},
         RegDesc{"ERR_CLEAR", kErrClear, Access::kWO, kErrClearFields, "err_clear_i pulses"},
+        RegDesc{"ERR_TOP", kErrTop, Access::kRO, kErrTopFields,
+                "the top's own sticky errors: camera stream, lost lists, lost UART bytes"},
         RegDesc{"CNT_FRAMES", kCntFrames, Access::kRO, kCounterFields, "camera frames taken"},
         RegDesc{"CNT_FEATURES", kCntFeatures, Access::kRO, kCounterFields, "Harris features"},
         RegDesc{"CNT_PAIRS", kCntPairs, Access::kRO, kCounterFields, "pairs written to SRAM"},
@@ -360,12 +386,16 @@ inline constexpr auto kRegisters = [] {
         RegDesc{"CNT_STREAKS", kCntStreaks, Access::kRO, kCounterFields,
                 "streak records into STREAK_DATA"},
         RegDesc{"CNT_STREAK_DROPPED", kCntStreakDropped, Access::kRO, kStreakDroppedFields,
-                "streak words lost to full FIFOs"},
+                "streak words lost to full FIFOs: the color path's and STREAK_DATA's"},
         RegDesc{"CNT_CAM_STALL", kCntCamStall, Access::kRO, kCounterFields,
                 "cycles the camera offered a pixel the top could not take"},
         RegDesc{"CNT_CLEAR", kCntClear, Access::kWO, kCntClearFields, "counter reset"},
         RegDesc{"CNT_LIST_LOST", kCntListLost, Access::kRO, kCounterFields,
                 "priority-queue lists dropped: LIST_DATA had no room for a whole list"},
+        RegDesc{"CNT_CAM_ERRORS", kCntCamErrors, Access::kRO, kCounterFields,
+                "camera beats that broke a framing rule (ERR_TOP.CAMERA)"},
+        RegDesc{"CNT_UART_LOST", kCntUartLost, Access::kRO, kCounterFields,
+                "UART_TX writes lost to a full byte queue"},
         RegDesc{"LIST_DATA", kListData, Access::kRPop, kListDataFields, "priority-queue lists"},
         RegDesc{"LIST_LEVEL", kListLevel, Access::kRO, kListLevelFields, "priority-queue lists"},
         RegDesc{"STREAK_DATA", kStreakData, Access::kRPop, kStreakDataFields, "streak records"},

@@ -76,6 +76,7 @@ struct Status {
     uint8_t streak_frame_err = 0;
     uint32_t tm_overflow = 0;     // features lost to the template matcher's full FIFO
     uint32_t streak_dropped = 0;  // streak words lost to a full FIFO
+    uint16_t top_err = 0;         // the top's own: camera framing errors, lost lists and bytes
     friend bool operator==(const Status&, const Status&) = default;
 };
 

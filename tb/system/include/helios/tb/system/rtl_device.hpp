@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "helios/sw/system/device.hpp"
+#include "helios/tb/axis_signals.hpp"
 #include "helios/tb/stall.hpp"
 
 namespace helios::tb::system {
@@ -19,10 +20,28 @@ struct RtlDeviceOptions {
     uint64_t seed = 1;               // Verilator's initial state, and the stall patterns
     StallConfig camera;              // idle cycles between camera pixels (default: none)
     uint64_t watchdog = 20'000'000;  // cycles a frame may take before the device gives up
+    // Fill the SRAM model with junk at power-up, as real SRAM holds: for runs with broken
+    // camera streams, whose cut frames read rows they never wrote (docs/framing.md section 4).
+    bool sram_junk = false;
     // FST trace of frames first..last (inclusive), if a path is given.
     std::string trace_path;
     uint64_t trace_first = 0;
     uint64_t trace_last = 0;
+};
+
+// Where a soft reset cuts the hardware's work off (abort()).
+enum class AbortPoint {
+    kMidFrame,    // after `pixels` of the frame's pixels: the camera stops in mid-frame
+    kMidSearch,   // once the frame is in (FRAME_DONE), while the matcher searches it
+    kMidReadout,  // once a result is announced and software has read part of it
+};
+
+// What inject_camera() left behind, read from the registers before it cleared them.
+struct FaultReport {
+    uint32_t err_harris = 0, err_tm = 0, err_streak = 0, err_pq = 0, err_top = 0;
+    uint32_t cam_errors = 0;  // CNT_CAM_ERRORS: beats that broke a framing rule
+    uint32_t frames = 0;      // frames the beats started (tuser beats)
+    bool left_open = false;   // the last of them is still open: the next frame's tuser cuts it
 };
 
 // What one process() call cost, for profiling.
@@ -51,6 +70,44 @@ public:
     // the cut left are cleared. The hardware then starts afresh: the next process() is its
     // frame 0 (no pairs), as for a golden back end built anew.
     void abort_frame(std::span<const uint16_t> rgb565, size_t pixels);
+    // The same at any point of a frame's work: a soft reset once the frame is in and the matcher
+    // searches it, or while software is reading a result; for kMidFrame `pixels` go in first.
+    // False if the frame had no work at that point (no result announced for kMidReadout).
+    bool abort(std::span<const uint16_t> rgb565, AbortPoint point, size_t pixels = 0);
+
+    // Camera beats that break the stream rules (docs/framing.md: tlast early or late, tuser in
+    // mid-frame, pixels outside a frame), as a faulty camera sends them. The hardware takes
+    // them and finishes what they started; software, seeing the error flags, throws those
+    // frames' results away and clears the flags. A frame they leave open is cut by the next
+    // frame's tuser, and the next process() skips the cut frame's results, which come first.
+    // The list of the next frame matches a broken frame into it (followed_fault()).
+    FaultReport inject_camera(const std::vector<Beat>& beats);
+    // One frame whose only fault is its tlasts: the bits set in `flip` (pixel indices) have
+    // their tlast inverted. tlast is checked, never used, so every result is the clean frame's;
+    // only the EOL flags differ (and are cleared after the frame).
+    sw::system::HardwareFrame process_with_tlast_faults(std::span<const uint16_t> rgb565,
+                                                        const std::vector<size_t>& flip);
+    // The last process() came after inject_camera(): its pairs join a broken frame, and if
+    // that one was left open, its tuser cut it (SOF_EARLY in ERR_HARRIS, ERR_TM, ERR_STREAK and
+    // ERR_TOP.CAMERA; the flags were read into the frame's status, then cleared).
+    bool followed_fault() const { return followed_fault_; }
+    bool cut_a_fault() const { return cut_a_fault_; }
+    // Settings written in the middle of the next process()'s frame, after half its pixels:
+    // the cores sample them with the first pixel of the frame after it.
+    void configure_in_mid_frame(const sw::system::Settings& settings);
+
+    // A well-formed frame streamed in and Harris done with it, with interrupts acknowledged
+    // but no result read: software that has stopped reading, so the FIFOs fill.
+    void stream_unread(std::span<const uint16_t> rgb565);
+    // The oldest whole list in LIST_DATA (empty if there is none).
+    std::vector<formats::Feature> read_list();
+    // Every result still waiting (lists, streaks, interrupts) read and dropped.
+    void drain_results();
+
+    // Bytes straight into UART_TX without looking at UART_STATUS.FULL, as buggy firmware would.
+    void push_link_unchecked(std::span<const uint8_t> bytes);
+    // Clocks the hardware on without doing anything (the UART drains, results wait).
+    void idle(uint64_t cycles);
 
     const RtlFrameStats& last_stats() const { return stats_; }
     uint64_t cycle() const;
@@ -62,8 +119,12 @@ public:
 
 private:
     struct Impl;
+    sw::system::HardwareFrame run_frame(std::span<const uint16_t> rgb565,
+                                        const std::vector<size_t>* flip);
     std::unique_ptr<Impl> impl_;
     RtlFrameStats stats_;
+    bool followed_fault_ = false;
+    bool cut_a_fault_ = false;
 };
 
 }  // namespace helios::tb::system
