@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# What users type: make, make test, make run, make lint, make synth, make profile, make format.
+# What users type: make, make test, make run, make lint, make synth, make profile, make format,
+# make formal.
 # Every target installs missing Debian packages first (scripts/install-deps says which).
 
 BUILD  ?= build
@@ -7,7 +8,7 @@ JOBS   ?= 2
 FAMILY ?= xc7
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test lint synth run profile format format-check clean
+.PHONY: all deps configure build test lint synth run profile format format-check formal clean
 
 all: build
 
@@ -42,6 +43,11 @@ run: deps configure
 	$(BUILD)/helios run --scenario hover --backend $(RUN_BACKEND) --out out/run/hover
 	$(BUILD)/helios run --scenario track --backend $(RUN_BACKEND) --out out/run/track
 	@echo "pictures: out/run/hover/index.html out/run/track/index.html"
+
+# The stream-rule proofs beside the RTL (docs/robustness.md): BMC and k-induction, yosys-smtbmc
+# with z3; also ctest -L formal.
+formal: deps
+	FORMAL_DIR=$(BUILD)/formal scripts/formal
 
 profile: build
 	$(BUILD)/helios profile --out out/profile

@@ -44,6 +44,25 @@ module axis_fifo #(
   assign s_axis_tready = !fifo_full;
   assign m_axis_tvalid = !fifo_empty;
 
+`ifdef FORMAL
+  // Proven by `make formal` with no assumption on either side: a beat offered on the output
+  // stays offered, unchanged, until it is taken, and the input's tready is registered (it
+  // never follows m_axis_tready in the same cycle).
+  reg f_past_valid = 1'b0;
+  always @(posedge clk) f_past_valid <= 1'b1;
+
+  always @(posedge clk) begin
+    if (f_past_valid && !$past(rst) && !rst && $past(m_axis_tvalid && !m_axis_tready)) begin
+      assert (m_axis_tvalid);
+      assert ($stable(m_axis_tdata));
+      assert ($stable(m_axis_tlast));
+      assert ($stable(m_axis_tuser));
+    end
+    if (f_past_valid && !$past(rst) && $past(!s_axis_tready) && !$past(m_axis_tready))
+      assert (!s_axis_tready);
+  end
+`endif
+
 endmodule
 
 `default_nettype wire

@@ -57,6 +57,51 @@ module axis_fork #(
   assign m_axis_tlast  = s_axis_tlast;
   assign m_axis_tuser  = s_axis_tuser;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md), assuming the input follows AXI4-Stream: every
+  // output keeps its beat offered, unchanged, until it takes it, takes each beat once, and the
+  // input beat leaves only when every output has taken it.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk) f_past_valid <= 1'b1;
+  initial assume (rst);
+
+  // The input rule, as a combinational assumption on registered copies, so that it binds the
+  // inputs of the same step (a clocked assume would bind them one step late).
+  reg              f_stall_q = 1'b0;
+  reg [DATA_W+1:0] f_beat_q;
+  always @(posedge clk) begin
+    f_stall_q <= !rst && s_axis_tvalid && !s_axis_tready;
+    f_beat_q  <= {s_axis_tuser, s_axis_tlast, s_axis_tdata};
+  end
+  always @(*) begin
+    if (f_stall_q) assume (s_axis_tvalid && {s_axis_tuser, s_axis_tlast, s_axis_tdata} == f_beat_q);
+  end
+
+  genvar fi;
+  for (fi = 0; fi < N; fi = fi + 1) begin : gen_f_out
+    always @(posedge clk) begin
+      if (f_past_valid && !$past(rst) && !rst &&
+          $past(m_axis_tvalid[fi] && !m_axis_tready[fi])) begin
+        assert (m_axis_tvalid[fi]);
+        assert ($stable(m_axis_tdata));
+        assert ($stable(m_axis_tlast));
+        assert ($stable(m_axis_tuser));
+      end
+      // A beat an output took is not offered to it again.
+      if (f_past_valid && !$past(rst) && !rst && $past(hs[fi] && !s_axis_tready))
+        assert (!m_axis_tvalid[fi]);
+    end
+  end
+
+  always @(*) begin
+    if (f_past_valid) begin
+      assert (s_axis_tready == &(taken_q | hs));
+      assert (!(&taken_q));
+      if (!s_axis_tvalid) assert (taken_q == {N{1'b0}});
+    end
+  end
+`endif
+
 endmodule
 
 `default_nettype wire

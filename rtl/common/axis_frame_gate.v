@@ -84,6 +84,43 @@ module axis_frame_gate #(
   assign sof_o         = sof_beat && hs;
   assign pass_o        = pass;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md), assuming the input follows AXI4-Stream and
+  // with en_i free to change every cycle: a beat offered on the output stays offered,
+  // unchanged, until it is taken, and a frame is passed or swallowed whole.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk) f_past_valid <= 1'b1;
+  initial assume (rst);
+
+  // The input rule, as a combinational assumption on registered copies, so that it binds the
+  // inputs of the same step (a clocked assume would bind them one step late).
+  reg              f_stall_q = 1'b0;
+  reg [DATA_W+1:0] f_beat_q;
+  always @(posedge clk) begin
+    f_stall_q <= !rst && s_axis_tvalid && !s_axis_tready;
+    f_beat_q  <= {s_axis_tuser, s_axis_tlast, s_axis_tdata};
+  end
+  always @(*) begin
+    if (f_stall_q) assume (s_axis_tvalid && {s_axis_tuser, s_axis_tlast, s_axis_tdata} == f_beat_q);
+  end
+
+  always @(posedge clk) begin
+    if (f_past_valid && !$past(rst) && !rst && $past(m_axis_tvalid && !m_axis_tready)) begin
+      assert (m_axis_tvalid);
+      assert ($stable(m_axis_tdata));
+      assert ($stable(m_axis_tlast));
+      assert ($stable(m_axis_tuser));
+    end
+    // Between two frame starts the decision does not change.
+    if (f_past_valid && !$past(rst) && !rst && !$past(sof_beat && hs))
+      assert (pass_q == $past(pass_q));
+  end
+
+  always @(*) begin
+    if (f_past_valid && held_q) assert (s_axis_tvalid && s_axis_tuser);
+  end
+`endif
+
 endmodule
 
 `default_nettype wire

@@ -54,6 +54,34 @@ module overflow_counter #(
   assign overflow_o = ovf_q;
   assign count_o    = count_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md), by induction over every state, so also at a
+  // saturation no simulation reaches: the flag is set exactly while the count is non-zero, the
+  // count never falls but on a clear, stays saturated, and a clear in the cycle of a loss
+  // leaves that loss counted.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk) f_past_valid <= 1'b1;
+  initial assume (rst);
+
+  localparam [OVERFLOW_COUNT_W-1:0] F_MAX = {OVERFLOW_COUNT_W{1'b1}};
+
+  always @(*) begin
+    if (f_past_valid) assert (ovf_q == (count_q != {OVERFLOW_COUNT_W{1'b0}}));
+  end
+
+  always @(posedge clk) begin
+    if (f_past_valid && !$past(rst) && !rst) begin
+      if (!$past(clear_i)) begin
+        assert (count_q >= $past(count_q));
+        if ($past(count_q) == F_MAX) assert (count_q == F_MAX);
+        if ($past(lost) && $past(count_q) != F_MAX) assert (count_q > $past(count_q));
+      end else begin
+        assert (count_q == {{(OVERFLOW_COUNT_W - LOST_W){1'b0}}, $past(lost_i)});
+      end
+    end
+  end
+`endif
+
 endmodule
 
 `default_nettype wire

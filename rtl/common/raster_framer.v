@@ -151,6 +151,34 @@ module raster_framer #(
   assign eof_o       = eof;
   assign frame_err_o = err_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with any beats at all on the input: the
+  // position never leaves the frame, a frame ends at its W * H-th pixel and nowhere else (one
+  // end per frame; a cut frame has none), the error flags stay set until cleared, and a clear
+  // in the cycle of a new error leaves that error set.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk) f_past_valid <= 1'b1;
+  initial assume (rst);
+
+  always @(*) begin
+    if (f_past_valid) begin
+      if (in_frame_q) assert (x_q <= x_last_q && y_q <= y_last_q);
+      else assert (x_q == 10'd0);
+      assert (x_last_q >= W_MIN[9:0] - 10'd1 && x_last_q <= W_MAX[9:0] - 10'd1);
+      assert (y_last_q >= H_MIN[8:0] - 9'd1 && y_last_q <= H_MAX[8:0] - 9'd1);
+    end
+  end
+
+  always @(posedge clk) begin
+    if (f_past_valid && !$past(rst) && !rst) begin
+      if (!$past(err_clear_i)) assert ((err_q & $past(err_q)) == $past(err_q));
+      else assert (err_q == $past(err_set));
+      if ($past(pixel && eof)) assert (!in_frame_q);
+      if ($past(pixel && !eof)) assert (in_frame_q);
+    end
+  end
+`endif
+
 endmodule
 
 `default_nettype wire

@@ -69,6 +69,32 @@ module sync_fifo #(
   assign full_o    = (level_q == DEPTH[DEPTH_LOG2:0]);
   assign level_o   = level_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md): the level never passes DEPTH nor wraps below
+  // zero, it moves by the accepted pushes and pops only, and the pointers agree with it. The
+  // input side needs no assumption: a push when full and a pop when empty are ignored.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk) f_past_valid <= 1'b1;
+  initial assume (rst);
+
+  wire [DEPTH_LOG2-1:0] f_used = wr_ptr_q - rd_ptr_q;
+
+  always @(*) begin
+    if (f_past_valid) begin
+      assert (level_q <= DEPTH[DEPTH_LOG2:0]);
+      assert (f_used == level_q[DEPTH_LOG2-1:0]);
+    end
+  end
+
+  always @(posedge clk) begin
+    if (f_past_valid && !$past(rst)) begin
+      if ($past(full_o) && !$past(do_rd)) assert (level_q == DEPTH[DEPTH_LOG2:0]);
+      if ($past(empty_o) && !$past(do_wr)) assert (level_q == {(DEPTH_LOG2+1){1'b0}});
+      assert (level_q == $past(level_q) + $past(do_wr) - $past(do_rd));
+    end
+  end
+`endif
+
 endmodule
 
 `default_nettype wire
