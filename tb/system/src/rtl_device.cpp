@@ -111,6 +111,8 @@ struct RtlDevice::Impl {
     std::optional<Settings> written;  // what the registers hold
     uint64_t frames = 0;              // process() calls
     uint64_t hw_frames = 0;           // frames since the hardware's last (soft) reset
+    // The sizes of the hardware's last two frames, older first (the matcher's image pair).
+    std::array<std::pair<int, int>, 2> sizes{};
     uint64_t reads = 0;
     std::optional<Settings> mid_frame;  // to write in the middle of the next frame
     bool after_fault = false;           // the next frame's list matches a broken frame into it
@@ -158,6 +160,10 @@ void RtlDevice::configure(const Settings& s) {
     put(hr::kTmSearchDy,
         static_cast<uint32_t>(hr::TmSearchDy::put(static_cast<uint32_t>(s.search_dy))),
         &Settings::search_dy);
+    put(hr::kTmPredA, static_cast<uint32_t>(hr::TmPred::put(static_cast<uint32_t>(s.pred_a))),
+        &Settings::pred_a);
+    put(hr::kTmPredB, static_cast<uint32_t>(hr::TmPred::put(static_cast<uint32_t>(s.pred_b))),
+        &Settings::pred_b);
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
     const uint32_t control = static_cast<uint32_t>(
         hr::ControlHarrisEn::put(1) | hr::ControlTmEn::put(tm ? 1 : 0) |
@@ -207,6 +213,7 @@ HardwareFrame RtlDevice::run_frame(std::span<const uint16_t> rgb565,
                                     std::to_string(s.height) + " setting");
     const uint64_t k = d.frames++;
     const uint64_t hk = d.hw_frames++;
+    d.sizes = {d.sizes[1], {s.width, s.height}};
     if (!d.opt.trace_path.empty() && k == d.opt.trace_first)
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
     followed_fault_ = d.after_fault;
@@ -225,6 +232,7 @@ HardwareFrame RtlDevice::run_frame(std::span<const uint16_t> rgb565,
     HardwareFrame out;
     out.index = k;
     d.reads = 0;
+    std::vector<RtlEvent> events;
     const size_t starts_before = d.camera.user_cycles().size();
     const size_t w = static_cast<size_t>(s.width);
     for (size_t i = 0; i < rgb565.size(); ++i) {
@@ -257,8 +265,16 @@ HardwareFrame RtlDevice::run_frame(std::span<const uint16_t> rgb565,
                                      (want_features ? " features" : "") +
                                      (want_pairs ? " pairs" : "") + (want_list ? " list" : "") +
                                      (want_streaks ? " streaks" : ""));
+        const uint64_t irq_cycle = d.sim.cycle();
         const uint32_t cause = d.read(hr::kIrqStatus);
         d.write(hr::kIrqStatus, cause);
+        for (const auto& [bit, name] : {std::pair{hr::IrqFrameDone::lsb, "FRAME_DONE"},
+                                        std::pair{hr::IrqFeaturesDone::lsb, "FEATURES_DONE"},
+                                        std::pair{hr::IrqPairsDone::lsb, "PAIRS_DONE"},
+                                        std::pair{hr::IrqListReady::lsb, "LIST_READY"},
+                                        std::pair{hr::IrqStreaksReady::lsb, "STREAKS_READY"},
+                                        std::pair{hr::IrqError::lsb, "ERROR"}})
+            if ((cause >> bit) & 1u) events.push_back({irq_cycle, std::string("irq ") + name});
         if (hr::IrqFrameDone::get(cause)) want_frame = false;
         if (hr::IrqFeaturesDone::get(cause)) {
             // The frame a fault left open ends (cut by this frame's tuser) before this one.
@@ -315,6 +331,11 @@ HardwareFrame RtlDevice::run_frame(std::span<const uint16_t> rgb565,
     stats_.cycles = d.sim.cycle() - start;
     stats_.camera_cycles = d.camera.last_cycle() - start + 1;
     stats_.register_reads = d.reads;
+    events.push_back({d.camera.last_cycle(), "last pixel"});
+    for (RtlEvent& e : events) e.cycle -= start;
+    std::sort(events.begin(), events.end(),
+              [](const RtlEvent& a, const RtlEvent& b) { return a.cycle < b.cycle; });
+    stats_.events = std::move(events);
     out.cycles = stats_.cycles;
     if (!d.opt.trace_path.empty() && k == d.opt.trace_last) d.sim.close_trace();
     if (!d.sram.ok()) throw std::runtime_error("rtl device: " + d.sram.error());
@@ -369,6 +390,33 @@ FaultReport RtlDevice::inject_camera(const std::vector<Beat>& beats) {
     }
     if (!d.sram.ok() && !d.opt.sram_junk) throw std::runtime_error("rtl device: " + d.sram.error());
     return r;
+}
+
+std::array<sw::system::GrayImage, 2> RtlDevice::matcher_images() {
+    Impl& d = *impl_;
+    std::array<sw::system::GrayImage, 2> out;
+    if (d.hw_frames < 2) return out;
+    namespace fs = formats::sram;
+    for (std::size_t i = 0; i < 2; ++i) {
+        // Image n of the hardware is in slot n mod 2^kRingSlotsLog2, word {slot, y, x / 4},
+        // pixel x in byte x mod 4 (docs/tm.md section 4).
+        const uint64_t n = d.hw_frames - 2 + i;
+        const uint32_t base =
+            static_cast<uint32_t>(n % (uint64_t{1} << fs::kRingSlotsLog2)) * fs::kSlotWords;
+        const auto [w, h] = d.sizes[i];
+        out[i].width = w;
+        out[i].height = h;
+        out[i].pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const uint32_t word = d.sram.word(base + static_cast<uint32_t>(y) * fs::kRowWords +
+                                                  static_cast<uint32_t>(x) / 4u);
+                out[i].pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                              static_cast<std::size_t>(x)] =
+                    static_cast<uint8_t>(word >> (8 * (x % 4)));
+            }
+    }
+    return out;
 }
 
 void RtlDevice::abort_frame(std::span<const uint16_t> rgb565, size_t pixels) {
