@@ -44,6 +44,23 @@ target_compile_definitions(helios_data INTERFACE
 
 add_compile_options(-Wall -Wextra)
 
+# make sanitize (docs/robustness.md): AddressSanitizer and UndefinedBehaviorSanitizer on every
+# target, in their own build directory; any report aborts the test that made it.
+option(HELIOS_SANITIZE "Build everything with ASan + UBSan" OFF)
+if(HELIOS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# make fuzz (docs/robustness.md): clang's libFuzzer harnesses of host/fuzz, with ASan and UBSan
+# on everything they link.
+option(HELIOS_FUZZ "Build host/fuzz as libFuzzer binaries (clang)" OFF)
+if(HELIOS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Layers, in the order their dependencies run: formats is used by every other layer, rtl by tb,
 # golden by tb and host, sw by host; host holds what never runs on board (the CLI, experiments).
 add_subdirectory(formats)

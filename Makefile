@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # What users type: make, make test, make run, make lint, make synth, make profile, make format,
-# make formal.
+# make formal, make sanitize, make fuzz.
 # Every target installs missing Debian packages first (scripts/install-deps says which).
 
 BUILD  ?= build
@@ -8,7 +8,7 @@ JOBS   ?= 2
 FAMILY ?= xc7
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test lint synth run profile format format-check formal clean
+.PHONY: all deps configure build test lint synth run profile format format-check formal sanitize fuzz clean
 
 all: build
 
@@ -48,6 +48,41 @@ run: deps configure
 # with z3; also ctest -L formal.
 formal: deps
 	FORMAL_DIR=$(BUILD)/formal scripts/formal
+
+# ASan + UBSan build of everything (golden models, harness, software, tools) in SAN_BUILD, then
+# the regression there (docs/robustness.md). SANITIZE_TARGETS / SANITIZE_LABELS narrow it, e.g.
+# make sanitize SANITIZE_TARGETS="test_golden_tm test_sw_color" SANITIZE_LABELS="tm-golden|color-sw".
+SAN_BUILD ?= build-sanitize
+SANITIZE_TARGETS ?=
+SANITIZE_LABELS ?=
+sanitize: deps
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHELIOS_SANITIZE=ON
+	cmake --build $(SAN_BUILD) -j$(JOBS) $(if $(SANITIZE_TARGETS),--target $(SANITIZE_TARGETS))
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) \
+	  $(if $(SANITIZE_LABELS),-L '$(SANITIZE_LABELS)')
+
+# libFuzzer (clang, ASan + UBSan) on every parser of external input, FUZZ_SECONDS each
+# (docs/robustness.md). The seeds are host/fuzz/corpus/<target>; what a run adds goes to
+# FUZZ_BUILD/corpus, a crash to FUZZ_BUILD/crashes (copy it into the seed corpus: ctest -L fuzz
+# then replays it in every regression run).
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= link_stream pq_lists streak_words config image_input
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DHELIOS_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	@mkdir -p $(FUZZ_BUILD)/crashes
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_BUILD)/host/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/crashes/$$t- $(FUZZ_BUILD)/corpus/$$t \
+	    host/fuzz/corpus/$$t >$(FUZZ_BUILD)/$$t.log 2>&1 || \
+	    { tail -n 40 $(FUZZ_BUILD)/$$t.log; echo "fuzz: $$t failed"; exit 1; }; \
+	  grep -E "^stat::(number_of_executed_units|new_units_added)" $(FUZZ_BUILD)/$$t.log; \
+	done
 
 profile: build
 	$(BUILD)/helios profile --out out/profile

@@ -35,6 +35,11 @@ target_include_directories(helios_verilator_rt SYSTEM PUBLIC
 target_compile_definitions(helios_verilator_rt PRIVATE
     VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
 target_compile_options(helios_verilator_rt PRIVATE -w)
+# Verilator's runtime is known to trip UBSan's alignment check while tracing; under
+# HELIOS_SANITIZE that one check is off for the runtime (and the models, below), nothing else.
+if(HELIOS_SANITIZE)
+  target_compile_options(helios_verilator_rt PRIVATE -fno-sanitize=alignment)
+endif()
 target_link_libraries(helios_verilator_rt PUBLIC ZLIB::ZLIB Threads::Threads)
 
 # Collected by helios_core() and turned into commands and targets by helios_rtl_targets().
@@ -85,6 +90,10 @@ function(helios_core top)
         target_compile_options(${lib} PRIVATE -Wno-unused-parameter -Wno-unused-variable
                                               -Wno-sign-compare)
         target_link_libraries(${lib} PUBLIC helios_verilator_rt)
+        # The runtime's inline trace writers are compiled into the model too (see above).
+        if(HELIOS_SANITIZE)
+            target_compile_options(${lib} PRIVATE -fno-sanitize=alignment)
+        endif()
     endif()
 endfunction()
 

@@ -1,5 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
 # The user-facing command: build/helios.
+# The readers of external input (the --config file, INPUT), also linked by host/fuzz.
+add_library(helios_cli_input STATIC run_config.cpp run_input.cpp)
+target_include_directories(helios_cli_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(helios_cli_input PUBLIC helios_sw_system helios_golden_color
+    helios_golden_harris nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs
+    opencv_videoio)
+
 add_executable(helios
     main.cpp
     output_dir.cpp
@@ -7,11 +14,9 @@ add_executable(helios
     profile_command.cpp
     run_backends.cpp
     run_command.cpp
-    run_config.cpp
-    run_input.cpp
     run_output.cpp
     run_scenario.cpp)
-target_link_libraries(helios PRIVATE helios_tb_harris helios_tb_color helios_model_Vharris_core
+target_link_libraries(helios PRIVATE helios_cli_input helios_tb_harris helios_tb_color helios_model_Vharris_core
     helios_model_Vrgb565_to_gray helios_golden_system helios_tb_system helios_sw_system helios_experiments
     helios_data CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs
     opencv_videoio)
