@@ -89,7 +89,8 @@ TEST_P(TmPixelFault, FlaggedAndTheNextFramesExact) {
         }
         const cv::Mat& m = img[1];
         if (c.fault == PixelFault::Unframed)
-            for (int i = 0; i < 30; ++i) bench.push_beat({static_cast<uint64_t>(i), i % 7 == 6, false});
+            for (int i = 0; i < 30; ++i)
+                bench.push_beat({static_cast<uint64_t>(i), i % 7 == 6, false});
         const int n = c.fault == PixelFault::ShortFrame ? w * h / 2 + 3 : w * h;
         for (int i = 0; i < n; ++i) {
             bool last = (i % w) == w - 1;
@@ -99,7 +100,8 @@ TEST_P(TmPixelFault, FlaggedAndTheNextFramesExact) {
         }
         bench.add_image_size(m.size());
         if (c.fault == PixelFault::LongFrame)
-            for (int i = 0; i < 45; ++i) bench.push_beat({static_cast<uint64_t>(i), i % w == w - 1, false});
+            for (int i = 0; i < 45; ++i)
+                bench.push_beat({static_cast<uint64_t>(i), i % w == w - 1, false});
     }
     const bool garbled = c.fault == PixelFault::ShortFrame;
     for (int k = 0; k < 4; ++k) {
@@ -147,8 +149,8 @@ TEST(TmMarkerLost, OwedMarkersKeepFramesAlignedWithImages) {
         bench.expect(TmFrame{});
     }
     // Every feature word and marker is in (the feature port never stalls).
-    ASSERT_TRUE(bench.sim().run_until([&] { return bench.features().sent() == 41 + 3 * 5; },
-                                      100'000));
+    ASSERT_TRUE(
+        bench.sim().run_until([&] { return bench.features().sent() == 41 + 3 * 5; }, 100'000));
     for (int i = 0; i < 10; ++i) bench.sim().tick();
     EXPECT_EQ(bench.dut().marker_lost_o, 1);
     EXPECT_EQ(bench.dut().overflow_count_o, 25u + 4 + 4 + 4);
@@ -196,15 +198,16 @@ TEST_P(TmReset, NoStaleResultAndTheNextFramesExact) {
         bench.expect(tm_match(a, img[1], f));
         if (cut == Cut::MidSearch) {
             // Three of the twelve records are out, the others still being searched.
-            ASSERT_TRUE(
-                bench.sim().run_until([&] { return bench.record_cycles().size() >= 3; }, 1'000'000));
+            ASSERT_TRUE(bench.sim().run_until([&] { return bench.record_cycles().size() >= 3; },
+                                              1'000'000));
             EXPECT_LT(bench.record_cycles().size(), f.size());
         } else {
             // The sink has stopped: records wait in the output FIFO (a PE needs about 2150
             // cycles per feature), none taken.
             bench.pair_sink().hold(true);
             const uint64_t until = bench.sim().cycle() + 15'000;
-            ASSERT_TRUE(bench.sim().run_until([&] { return bench.sim().cycle() >= until; }, 20'000));
+            ASSERT_TRUE(
+                bench.sim().run_until([&] { return bench.sim().cycle() >= until; }, 20'000));
             EXPECT_TRUE(bench.dut().m_axis_pair_tvalid) << "records must be waiting";
             EXPECT_EQ(bench.scoreboard().matched(), 0u);
         }

@@ -158,7 +158,9 @@ public:
     // the match and its SSDs come from pixels no model has.
     void expect_geometry_only(const golden::TmFrame& g) {
         namespace ft = formats::tm;
-        const auto all = [](auto f) { return decltype(f)::put(decltype(f)::max()); };
+        const auto all = [](auto f) {
+            return decltype(f)::put(decltype(f)::max());
+        };
         const uint64_t beat0 = all(ft::PairX{}) | all(ft::PairY{}) | all(ft::PairNbrValid{});
         const uint64_t padding = ~(all(ft::PairNbrLo{}) | all(ft::PairNbrHi{}));
         expect_masked(g, {beat0, padding});
