@@ -11,7 +11,8 @@
 // Each read carries a tag (TM_TAG_*) that steers its word into the right PE on return, through
 // tm_tmpl_align, which shifts the template rows to their first pixel. A PE takes a job while
 // it scans the one before (tm_pe), so with enough PEs the reads go out back to back. A
-// frame's marker leaves once every job of the frame has been collected.
+// frame's marker leaves once every job of the frame has been collected and its images are as
+// ready as a feature's would have to be.
 module tm_fetch #(
   parameter integer P = 4 // processing elements, 1..8
 ) (
@@ -173,8 +174,10 @@ module tm_fetch #(
       S_HEAD: begin
         if (!fifo_empty_i) begin
           if (head_marker_i) begin
-            // The frame ends once every job of it has been collected.
-            if (outst_q == 4'd0 && !out_full_i) begin
+            // The frame ends once every job of it has been collected, and never before its
+            // search image has begun: a frame without features would otherwise announce the
+            // next image's (empty) list before that image exists.
+            if (outst_q == 4'd0 && !out_full_i && tmpl_ready && srch_started) begin
               mark_push = 1'b1;
               fifo_pop  = 1'b1;
               f_d       = f_next;

@@ -224,7 +224,7 @@ TEST(SystemCycles, FullFrameOnePixelPerClock) {
                     r.pairs ? r.pairs->pairs.size() : size_t{0});
     }
     EXPECT_EQ(rtl.read_reg(hr::kCntCamStall), 0u) << "the camera was never held back";
-    // Frame 0: W*H pixels, Harris's 3W + 3 flush, then 43 cycles of pipeline, interrupt and the
+    // Frame 0: W*H pixels, Harris's 3W + 3 flush, then 52 cycles of pipeline, interrupt and the
     // register reads of its results. Frame 1: matching frame 0's 1,736 features into frame 1
     // takes the frame's arrival and 700,469 cycles more (about 582 cycles a pair, the image's
     // writes and the pair write-back included); at 30 frames per second a frame period is
