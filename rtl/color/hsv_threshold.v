@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Per-color HSV box test for COLORS colors at once: HSV pixels in, a COLORS-bit label per pixel out.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/color.md section 2. Bounds are inclusive like cv::inRange; a color whose h_lo is above
 // its h_hi wraps through hue 0 (red is one setting, not two). The bounds are sampled with each
@@ -39,7 +40,7 @@ module hsv_threshold #(
 
   generate
     if (COLORS < 1 || COLORS > 8) begin : gen_bad_colors
-      $error("hsv_threshold: COLORS must be in 1..8 (the streak record holds a 3-bit color)");
+      `HELIOS_PARAM_ERROR("hsv_threshold: COLORS must be in 1..8 (the streak record holds a 3-bit color)")
     end
   endgenerate
 

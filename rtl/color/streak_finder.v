@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Streak finder (thesis 5.3.3): per-color runs of labelled pixels in a row become {color, y, x_start, x_end} records.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/color.md section 3 is the specification. The pixel side never stalls (s_axis_tready
 // is 1: a camera cannot wait); a pixel's records (at most one per color) and, on a frame's
@@ -44,16 +45,16 @@ module streak_finder #(
 
   generate
     if (COLORS < 1 || COLORS > 8) begin : gen_bad_colors
-      $error("streak_finder: COLORS must be in 1..8 (3-bit color in a record)");
+      `HELIOS_PARAM_ERROR("streak_finder: COLORS must be in 1..8 (3-bit color in a record)")
     end
     if (WIDTH < 2 || WIDTH > 1024) begin : gen_bad_width
-      $error("streak_finder: WIDTH must be in 2..1024 (x is 10 bits in a record)");
+      `HELIOS_PARAM_ERROR("streak_finder: WIDTH must be in 2..1024 (x is 10 bits in a record)")
     end
     if (HEIGHT < 1 || HEIGHT > 512) begin : gen_bad_height
-      $error("streak_finder: HEIGHT must be in 1..512 (y is 9 bits in a record)");
+      `HELIOS_PARAM_ERROR("streak_finder: HEIGHT must be in 1..512 (y is 9 bits in a record)")
     end
     if (FIFO_DEPTH_LOG2 < 2 || FIFO_DEPTH_LOG2 > 10) begin : gen_bad_fifo
-      $error("streak_finder: FIFO_DEPTH_LOG2 must be in 2..10");
+      `HELIOS_PARAM_ERROR("streak_finder: FIFO_DEPTH_LOG2 must be in 2..10")
     end
   endgenerate
 

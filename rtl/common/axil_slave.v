@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // AXI4-Lite slave: turns the five channels into a one-cycle register port, one access at a time.
 `default_nettype none
+`include "helios_check.vh"
 
 // Write address and write data are taken independently, in either order or together, and held
 // until both are there; the write then happens in one cycle on the register port and its
@@ -51,7 +52,7 @@ module axil_slave #(
 
   generate
     if (ADDR_W < 3 || ADDR_W > 32) begin : gen_bad_addr_w
-      $error("axil_slave: ADDR_W must be in 3..32");
+      `HELIOS_PARAM_ERROR("axil_slave: ADDR_W must be in 3..32")
     end
   endgenerate
 

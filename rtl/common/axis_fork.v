@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // AXI4-Stream fork: every beat goes to all N outputs, each taking it when it is ready.
 `default_nettype none
+`include "helios_check.vh"
 
 // A beat is presented on every output that has not taken it yet and leaves the input once all
 // have, so a slow consumer holds the stream back without the others seeing a beat twice or an
@@ -28,10 +29,10 @@ module axis_fork #(
 
   generate
     if (N < 2 || N > 8) begin : gen_bad_n
-      $error("axis_fork: N must be in 2..8");
+      `HELIOS_PARAM_ERROR("axis_fork: N must be in 2..8")
     end
     if (DATA_W < 1 || DATA_W > 64) begin : gen_bad_width
-      $error("axis_fork: DATA_W must be in 1..64");
+      `HELIOS_PARAM_ERROR("axis_fork: DATA_W must be in 1..64")
     end
   endgenerate
 

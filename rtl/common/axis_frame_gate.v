@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Passes or swallows a stream whole frames at a time, as an enable sampled with each frame's first beat says.
 `default_nettype none
+`include "helios_check.vh"
 
 // A consumer switched on or off in mid-frame would see half a frame; here the decision is
 // taken with the tuser beat and kept until the next one. A swallowed frame is accepted at full
@@ -35,10 +36,10 @@ module axis_frame_gate #(
 
   generate
     if (DATA_W < 1 || DATA_W > 64) begin : gen_bad_width
-      $error("axis_frame_gate: DATA_W must be in 1..64");
+      `HELIOS_PARAM_ERROR("axis_frame_gate: DATA_W must be in 1..64")
     end
     if (PASS_LAST != 0 && PASS_LAST != 1) begin : gen_bad_pass_last
-      $error("axis_frame_gate: PASS_LAST must be 0 or 1");
+      `HELIOS_PARAM_ERROR("axis_frame_gate: PASS_LAST must be 0 or 1")
     end
   endgenerate
 

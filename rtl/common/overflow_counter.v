@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Sticky overflow flag and saturating count of the words a core dropped to a full FIFO.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/framing.md section 4. Every core that drops words instead of stalling its input reports
 // them with this pair, so the flag, the count's width (OVERFLOW_COUNT_W), its saturation and
@@ -21,7 +22,7 @@ module overflow_counter #(
 
   generate
     if (LOST_W < 1 || LOST_W >= OVERFLOW_COUNT_W) begin : gen_bad_lost_w
-      $error("overflow_counter: LOST_W must be in 1..OVERFLOW_COUNT_W - 1");
+      `HELIOS_PARAM_ERROR("overflow_counter: LOST_W must be in 1..OVERFLOW_COUNT_W - 1")
     end
   endgenerate
 

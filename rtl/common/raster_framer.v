@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Raster framer: frame starts, pixel positions, line and frame ends and the stream-error flags of one video stream.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/framing.md is the specification; every core that takes a raster stream frames it here,
 // so all of them follow one rule set and report one error layout (helios_formats.vh,
@@ -49,13 +50,13 @@ module raster_framer #(
 
   generate
     if (MIN_W < 2 || MIN_W > MAX_W || MAX_W > 1024) begin : gen_bad_width
-      $error("raster_framer: need 2 <= MIN_W <= MAX_W <= 1024");
+      `HELIOS_PARAM_ERROR("raster_framer: need 2 <= MIN_W <= MAX_W <= 1024")
     end
     if (MIN_H < 1 || MIN_H > MAX_H || MAX_H > 512) begin : gen_bad_height
-      $error("raster_framer: need 1 <= MIN_H <= MAX_H <= 512");
+      `HELIOS_PARAM_ERROR("raster_framer: need 1 <= MIN_H <= MAX_H <= 512")
     end
     if (FALLBACK_W < MIN_W || FALLBACK_W > MAX_W || FALLBACK_H < MIN_H || FALLBACK_H > MAX_H) begin : gen_bad_fallback
-      $error("raster_framer: the fallback size must be a legal size");
+      `HELIOS_PARAM_ERROR("raster_framer: the fallback size must be a legal size")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Simple dual-port RAM with a registered read port, written so that synthesis infers block RAM.
 `default_nettype none
+`include "helios_check.vh"
 
 module sdp_ram #(
   parameter integer DATA_W = 16,  // bits per word
@@ -18,7 +19,7 @@ module sdp_ram #(
 
   generate
     if (DEPTH < 2 || (1 << ADDR_W) < DEPTH) begin : gen_bad_geometry
-      $error("sdp_ram: DEPTH must be at least 2 and fit in ADDR_W address bits");
+      `HELIOS_PARAM_ERROR("sdp_ram: DEPTH must be at least 2 and fit in ADDR_W address bits")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Synchronous FIFO with registered level, so producers can derive a registered "has room" from it.
 `default_nettype none
+`include "helios_check.vh"
 
 module sync_fifo #(
   parameter integer DATA_W  = 8,  // bits per entry
@@ -21,10 +22,10 @@ module sync_fifo #(
 
   generate
     if (DATA_W < 1) begin : gen_bad_width
-      $error("sync_fifo: DATA_W must be at least 1");
+      `HELIOS_PARAM_ERROR("sync_fifo: DATA_W must be at least 1")
     end
     if (DEPTH_LOG2 < 2 || DEPTH_LOG2 > 16) begin : gen_bad_depth
-      $error("sync_fifo: DEPTH_LOG2 must be in 2..16");
+      `HELIOS_PARAM_ERROR("sync_fifo: DEPTH_LOG2 must be in 2..16")
     end
   endgenerate
 

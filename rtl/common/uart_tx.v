@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // UART transmitter, 8N1, with a byte queue: the autopilot link of thesis 2.5.3.
 `default_nettype none
+`include "helios_check.vh"
 
 // Bytes are queued by s_axis and sent LSB first, one start bit (0), eight data bits and one
 // stop bit (1), each div_i clocks long; the line idles high. The divisor is sampled when a
@@ -24,7 +25,7 @@ module uart_tx #(
 
   generate
     if (FIFO_DEPTH_LOG2 < 2 || FIFO_DEPTH_LOG2 > 8) begin : gen_bad_depth
-      $error("uart_tx: FIFO_DEPTH_LOG2 must be in 2..8");
+      `HELIOS_PARAM_ERROR("uart_tx: FIFO_DEPTH_LOG2 must be in 2..8")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Streaming Harris feature detector (thesis section 3.3): gray pixels in, {strength, x, y} feature words out.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/harris.md is the specification. The datapath is a chain of stages that all advance
 // on one enable, ce, which is high while both output FIFOs have room: ce depends only on
@@ -46,19 +47,19 @@ module harris_core #(
 
   generate
     if (WIDTH < 5 || WIDTH > 1024) begin : gen_bad_width
-      $error("harris_core: WIDTH must be in 5..1024 (x is 10 bits in the feature word)");
+      `HELIOS_PARAM_ERROR("harris_core: WIDTH must be in 5..1024 (x is 10 bits in the feature word)")
     end
     if (HEIGHT < 5 || HEIGHT > 512) begin : gen_bad_height
-      $error("harris_core: HEIGHT must be in 5..512 (y is 9 bits in the feature word)");
+      `HELIOS_PARAM_ERROR("harris_core: HEIGHT must be in 5..512 (y is 9 bits in the feature word)")
     end
     if (STRENGTH_EN != 0 && STRENGTH_EN != 1) begin : gen_bad_strength_en
-      $error("harris_core: STRENGTH_EN must be 0 or 1");
+      `HELIOS_PARAM_ERROR("harris_core: STRENGTH_EN must be 0 or 1")
     end
     if (FIFO_DEPTH_LOG2 < 2 || FIFO_DEPTH_LOG2 > 10) begin : gen_bad_fifo
-      $error("harris_core: FIFO_DEPTH_LOG2 must be in 2..10");
+      `HELIOS_PARAM_ERROR("harris_core: FIFO_DEPTH_LOG2 must be in 2..10")
     end
     if (HARRIS_TAG_X_LSB != 0) begin : gen_bad_tag
-      $error("harris_core: harris_window3x3 reads the column from the low bits of the item tag");
+      `HELIOS_PARAM_ERROR("harris_core: harris_window3x3 reads the column from the low bits of the item tag")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // 3x3 sliding window over a raster stream: two rows in block RAM plus the incoming row.
 `default_nettype none
+`include "helios_check.vh"
 
 // Items are keyed by their column tag, not by clock cycles: the window shifts only on a
 // valid item, so source idles and pipeline bubbles never disturb the geometry. The window
@@ -28,10 +29,10 @@ module harris_window3x3 #(
 
   generate
     if (WIDTH < 3) begin : gen_bad_width
-      $error("harris_window3x3: WIDTH must be at least 3");
+      `HELIOS_PARAM_ERROR("harris_window3x3: WIDTH must be at least 3")
     end
     if (TAG_W < ADDR_W) begin : gen_bad_tag
-      $error("harris_window3x3: the tag must hold the column address");
+      `HELIOS_PARAM_ERROR("harris_window3x3: the tag must hold the column address")
     end
   endgenerate
 

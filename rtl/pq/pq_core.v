@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Feature priority queue (thesis 3.4.1): keeps a frame's N strongest features, minimum-distance suppressed, and streams them out sorted.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/pq.md is the specification. Candidates from the Harris core are applied to the queue
 // one per clock; at the end of a frame (its marker, or a tuser in mid-frame) the queue is
@@ -47,16 +48,16 @@ module pq_core #(
 
   generate
     if (N < 1 || N > 64) begin : gen_bad_n
-      $error("pq_core: N must be in 1..64");
+      `HELIOS_PARAM_ERROR("pq_core: N must be in 1..64")
     end
     if (S_W < 1 || S_W > 32) begin : gen_bad_s_w
-      $error("pq_core: S_W must be in 1..32");
+      `HELIOS_PARAM_ERROR("pq_core: S_W must be in 1..32")
     end
     if (X_W < 1 || X_W > 16 || Y_W < 1 || Y_W > 16) begin : gen_bad_xy_w
-      $error("pq_core: X_W and Y_W must be in 1..16");
+      `HELIOS_PARAM_ERROR("pq_core: X_W and Y_W must be in 1..16")
     end
     if (C_W > X_W + Y_W) begin : gen_bad_count
-      $error("pq_core: the marker's count (0..N) must fit the X_W + Y_W bits of x and y");
+      `HELIOS_PARAM_ERROR("pq_core: the marker's count (0..N) must fit the X_W + Y_W bits of x and y")
     end
   endgenerate
 

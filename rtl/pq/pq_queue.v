@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The sorted feature queue of pq_core: one candidate per clock, minimum-distance suppression and sorted insertion.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/pq.md sections 3 and 6. The valid slots, in slot order, are the list L of the spec.
 // Both of the thesis's passes happen in the cycle the candidate is presented: every slot
@@ -30,13 +31,13 @@ module pq_queue #(
 
   generate
     if (N < 1 || N > 64) begin : gen_bad_n
-      $error("pq_queue: N must be in 1..64");
+      `HELIOS_PARAM_ERROR("pq_queue: N must be in 1..64")
     end
     if (S_W < 1 || S_W > 32) begin : gen_bad_s_w
-      $error("pq_queue: S_W must be in 1..32");
+      `HELIOS_PARAM_ERROR("pq_queue: S_W must be in 1..32")
     end
     if (X_W < 1 || X_W > 16 || Y_W < 1 || Y_W > 16) begin : gen_bad_xy_w
-      $error("pq_queue: X_W and Y_W must be in 1..16");
+      `HELIOS_PARAM_ERROR("pq_queue: X_W and Y_W must be in 1..16")
     end
   endgenerate
 

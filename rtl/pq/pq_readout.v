@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Readout buffer of pq_core: holds one frame's list and streams it out strongest first, then the count marker.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/pq.md section 6. The queue is copied here in one clock at the end of a frame, so the
 // queue itself is free for the next frame at once. The buffer keeps the queue's holes; each
@@ -30,13 +31,13 @@ module pq_readout #(
 
   generate
     if (N < 1 || N > 64) begin : gen_bad_n
-      $error("pq_readout: N must be in 1..64");
+      `HELIOS_PARAM_ERROR("pq_readout: N must be in 1..64")
     end
     if (W < 3 || W > 64) begin : gen_bad_w
-      $error("pq_readout: W must be in 3..64");
+      `HELIOS_PARAM_ERROR("pq_readout: W must be in 3..64")
     end
     if (C_W < $clog2(N + 1) || C_W >= W) begin : gen_bad_count
-      $error("pq_readout: C_W must hold 0..N and leave the marker's strength bits (W - C_W >= 1)");
+      `HELIOS_PARAM_ERROR("pq_readout: C_W must hold 0..N and leave the marker's strength bits (W - C_W >= 1)")
     end
   endgenerate
 

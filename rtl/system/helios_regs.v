@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The system top's register block: AXI4-Lite in, settings and pulses out, status and FIFOs read back.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/registers.md (generated, like helios_regs.vh, from formats/include/helios/formats/
 // registers.hpp) is the specification. Settings are plain registers; the cores sample them
@@ -110,10 +111,10 @@ module helios_regs #(
 
   generate
     if (COLORS < 1 || COLORS > REG_MAX_COLORS) begin : gen_bad_colors
-      $error("helios_regs: COLORS must be in 1..8");
+      `HELIOS_PARAM_ERROR("helios_regs: COLORS must be in 1..8")
     end
     if (MAX_W < 8 || MAX_W > 1024 || MAX_H < 8 || MAX_H > 512) begin : gen_bad_size
-      $error("helios_regs: MAX_W must be in 8..1024 and MAX_H in 8..512");
+      `HELIOS_PARAM_ERROR("helios_regs: MAX_W must be in 8..1024 and MAX_H in 8..512")
     end
   endgenerate
 

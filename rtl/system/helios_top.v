@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The whole vision system of thesis Figures 3.2 and 5.1: camera pixels in, pairs, lists, streaks and setpoint bytes out, driven over AXI4-Lite.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/system.md is the description and docs/registers.md the register map. The camera's
 // RGB565 stream feeds, at one pixel per clock and in parallel, RGB565-to-gray -> Harris ->
@@ -71,16 +72,16 @@ module helios_top #(
 
   generate
     if (MAX_H > 480) begin : gen_bad_height
-      $error("helios_top: MAX_H must be at most 480 (docs/system.md: SRAM map)");
+      `HELIOS_PARAM_ERROR("helios_top: MAX_H must be at most 480 (docs/system.md: SRAM map)")
     end
     if (UART_FIFO_LOG2 < 2 || UART_FIFO_LOG2 > 5) begin : gen_bad_uart
-      $error("helios_top: UART_FIFO_LOG2 must be in 2..5 (UART_STATUS.LEVEL is 6 bits)");
+      `HELIOS_PARAM_ERROR("helios_top: UART_FIFO_LOG2 must be in 2..5 (UART_STATUS.LEVEL is 6 bits)")
     end
     if (STREAK_FIFO_LOG2 < 2 || STREAK_FIFO_LOG2 > 14) begin : gen_bad_streak_fifo
-      $error("helios_top: STREAK_FIFO_LOG2 must be in 2..14 (STREAK_LEVEL.RECORDS is 16 bits)");
+      `HELIOS_PARAM_ERROR("helios_top: STREAK_FIFO_LOG2 must be in 2..14 (STREAK_LEVEL.RECORDS is 16 bits)")
     end
     if (LIST_FIFO_LOG2 < 2 || LIST_FIFO_LOG2 > 7 || (1 << LIST_FIFO_LOG2) < PQ_N + 1) begin : gen_bad_list_fifo
-      $error("helios_top: LIST_FIFO_LOG2 must be in 2..7 and hold a whole list (PQ_N + 1 words)");
+      `HELIOS_PARAM_ERROR("helios_top: LIST_FIFO_LOG2 must be in 2..7 and hold a whole list (PQ_N + 1 words)")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Image address manager: writes incoming gray frames into a ring of SRAM images and maps (image, y, x) to word addresses.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/tm.md section 4. Frames are counted from reset; frame n lives in slot n mod 2^RING_LOG2
 // (8 slots fill the 4 MiB SRAM; the system top keeps 4 and leaves the upper half to its result
@@ -58,10 +59,10 @@ module tm_addr_mgr #(
 
   generate
     if (MAX_W < 8 || MAX_W > 1024 || MAX_H < 8 || MAX_H > 512) begin : gen_bad_max
-      $error("tm_addr_mgr: MAX_W must be in 8..1024 and MAX_H in 8..512");
+      `HELIOS_PARAM_ERROR("tm_addr_mgr: MAX_W must be in 8..1024 and MAX_H in 8..512")
     end
     if (RING_LOG2 < 1 || RING_LOG2 > 3) begin : gen_bad_ring
-      $error("tm_addr_mgr: RING_LOG2 must be in 1..3 (two to eight image slots)");
+      `HELIOS_PARAM_ERROR("tm_addr_mgr: RING_LOG2 must be in 1..3 (two to eight image slots)")
     end
   endgenerate
 

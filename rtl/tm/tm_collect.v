@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Collector of the template-matcher dispatcher: PE results, round-robin, into three 64-bit beats per pair, and the frame's marker.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/tm.md section 3. Jobs went to the PEs round-robin (tm_fetch), so collecting them
 // round-robin puts the pairs in feature order with no reordering buffer. A result leaves its
@@ -34,10 +35,10 @@ module tm_collect #(
 
   generate
     if (P < 1 || P > 8) begin : gen_bad_p
-      $error("tm_collect: P must be in 1..8");
+      `HELIOS_PARAM_ERROR("tm_collect: P must be in 1..8")
     end
     if (OUT_FIFO_LOG2 < 2 || OUT_FIFO_LOG2 > 10) begin : gen_bad_fifo
-      $error("tm_collect: OUT_FIFO_LOG2 must be in 2..10");
+      `HELIOS_PARAM_ERROR("tm_collect: OUT_FIFO_LOG2 must be in 2..10")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Template-matching feature correlator (thesis 3.4.2): images into SRAM, Harris features in, SSD-matched pairs out.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/tm.md is the specification. Four kinds of blocks, as in the thesis: the image address
 // manager writes frames into the SRAM ring, the SRAM controller shares the one SRAM port
@@ -70,7 +71,7 @@ module tm_core #(
 
   generate
     if (P < 1 || P > 8) begin : gen_bad_p
-      $error("tm_core: P must be in 1..8");
+      `HELIOS_PARAM_ERROR("tm_core: P must be in 1..8")
     end
   endgenerate
 

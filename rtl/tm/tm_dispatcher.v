@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Dispatcher of the template matcher: feature FIFO, search geometry, fetch into the PEs, collection of their results, interrupt.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/tm.md sections 1, 3, 4 and 5. Structure only: each concern is its own block.
 //   tm_feat_fifo  features and markers from Harris, never back-pressured, losses counted
@@ -88,10 +89,10 @@ module tm_dispatcher #(
 
   generate
     if (P < 1 || P > 8) begin : gen_bad_p
-      $error("tm_dispatcher: P must be in 1..8 (3-bit PE index in the read tag)");
+      `HELIOS_PARAM_ERROR("tm_dispatcher: P must be in 1..8 (3-bit PE index in the read tag)")
     end
     if (FEAT_FIFO_LOG2 < 2 || FEAT_FIFO_LOG2 > 16 || OUT_FIFO_LOG2 < 2 || OUT_FIFO_LOG2 > 10) begin : gen_bad_fifo
-      $error("tm_dispatcher: FEAT_FIFO_LOG2 must be in 2..16, OUT_FIFO_LOG2 in 2..10");
+      `HELIOS_PARAM_ERROR("tm_dispatcher: FEAT_FIFO_LOG2 must be in 2..16, OUT_FIFO_LOG2 in 2..10")
     end
   endgenerate
 

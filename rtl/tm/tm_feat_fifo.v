@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Feature FIFO of the template matcher: buffers Harris feature words and markers, never back-pressures, counts what it loses.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/tm.md section 4. Harris cannot be held up, so s_axis_feat_tready is 1 and a word that
 // finds no room is lost: a feature needs two free entries, because one is kept for the end-of-
@@ -35,7 +36,7 @@ module tm_feat_fifo #(
 
   generate
     if (FEAT_FIFO_LOG2 < 2 || FEAT_FIFO_LOG2 > 16) begin : gen_bad_fifo
-      $error("tm_feat_fifo: FEAT_FIFO_LOG2 must be in 2..16");
+      `HELIOS_PARAM_ERROR("tm_feat_fifo: FEAT_FIFO_LOG2 must be in 2..16")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Fetch side of the template-matcher dispatcher: takes features from the FIFO, hands each job to a PE and reads its template and search area.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/tm.md sections 1, 4 and 6. A feature leaves the FIFO once its template image f is
 // complete and its search image f+1 has begun; it is then dropped, or waits until the search
@@ -76,7 +77,7 @@ module tm_fetch #(
 
   generate
     if (P < 1 || P > 8) begin : gen_bad_p
-      $error("tm_fetch: P must be in 1..8 (3-bit PE index in the read tag)");
+      `HELIOS_PARAM_ERROR("tm_fetch: P must be in 1..8 (3-bit PE index in the read tag)")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // SRAM controller of the template matcher: image writes, result writes and dispatcher reads onto one pipelined 32-bit SRAM port.
 `default_nettype none
+`include "helios_check.vh"
 
 // One request per clock reaches the SRAM, so its full bandwidth is available (thesis 3.4.2):
 // the latency is hidden by carrying each read's tag down a pipeline as long as the SRAM's,
@@ -47,7 +48,7 @@ module tm_sram_ctrl #(
 
   generate
     if (SRAM_LAT < 1 || SRAM_LAT > 8) begin : gen_bad_lat
-      $error("tm_sram_ctrl: SRAM_LAT must be in 1..8");
+      `HELIOS_PARAM_ERROR("tm_sram_ctrl: SRAM_LAT must be in 1..8")
     end
   endgenerate
 
