@@ -21,19 +21,35 @@ set(HELIOS_SYNTH_FAMILIES xc7 xc4v)
 file(MAKE_DIRECTORY "${HELIOS_LINT_DIR}")
 
 find_program(HELIOS_YOSYS yosys REQUIRED)
+find_program(HELIOS_IVERILOG iverilog REQUIRED)
+find_program(HELIOS_VVP vvp REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+
+# HELIOS_COVERAGE=ON (make coverage, a build directory of its own): every model is verilated with
+# line and toggle coverage, and each Sim writes its counts when it ends (tb/harness, sim.hpp).
+option(HELIOS_COVERAGE "Verilator line and toggle coverage in every model" OFF)
+set(HELIOS_VERILATOR_COVERAGE_ARGS "")
+set(HELIOS_VM_COVERAGE 0)
+if(HELIOS_COVERAGE)
+    set(HELIOS_VERILATOR_COVERAGE_ARGS --coverage-line --coverage-toggle)
+    set(HELIOS_VM_COVERAGE 1)
+endif()
 
 # The Verilator runtime, compiled once: verilate() would add it to every model's library, and
 # two models in one executable would then carry it twice.
 add_library(helios_verilator_rt STATIC
     ${VERILATOR_ROOT}/include/verilated.cpp
+    ${VERILATOR_ROOT}/include/verilated_cov.cpp
     ${VERILATOR_ROOT}/include/verilated_fst_c.cpp
     ${VERILATOR_ROOT}/include/verilated_threads.cpp)
 target_include_directories(helios_verilator_rt SYSTEM PUBLIC
     ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_compile_definitions(helios_verilator_rt PRIVATE
-    VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
+    VM_COVERAGE=${HELIOS_VM_COVERAGE} VM_SC=0 VM_TRACE=1 VM_TRACE_VCD=0 VM_TRACE_FST=1)
+if(HELIOS_COVERAGE)
+    target_compile_definitions(helios_verilator_rt PUBLIC HELIOS_COVERAGE=1)
+endif()
 target_compile_options(helios_verilator_rt PRIVATE -w)
 target_link_libraries(helios_verilator_rt PUBLIC ZLIB::ZLIB Threads::Threads)
 
@@ -75,7 +91,7 @@ function(helios_core top)
             TRACE_FST
             SOURCES ${src}
             VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique -O3 ${HELIOS_VLT}
-                           ${libs} ${gparams}
+                           ${libs} ${gparams} ${HELIOS_VERILATOR_COVERAGE_ARGS}
             OPT_FAST -O2
             DIRECTORY ${CMAKE_BINARY_DIR}/verilated/${HC_MODEL})
         # The runtime comes from helios_verilator_rt instead.
@@ -94,6 +110,8 @@ function(helios_rtl_targets)
     get_property(variants GLOBAL PROPERTY HELIOS_CORE_VARIANTS)
     set(stamps "")
     set(names "")
+    string(REPLACE ";" "," families_csv "${HELIOS_SYNTH_FAMILIES}")
+    set(manifest "families|${families_csv}\n")
     foreach(family ${HELIOS_SYNTH_FAMILIES})
         set(stats_${family} "")
     endforeach()
@@ -137,9 +155,38 @@ function(helios_rtl_targets)
             VERBATIM)
         list(APPEND stamps "${stamp}")
 
+        # Icarus Verilog in Verilog-2005 mode, warnings fatal: the RTL is plain Verilog, and its
+        # parameter checks hold under Icarus too (vvp runs time 0, where a failing check stops
+        # with a non-zero exit). Icarus gets every file of DIRS: its -y library search cannot
+        # parse files that include a header before their module.
+        set(ivsources "")
+        set(ivincs "")
+        set(ivparams "")
+        foreach(d ${dirs})
+            file(GLOB dir_v CONFIGURE_DEPENDS ${HELIOS_RTL_DIR}/${d}/*.v)
+            list(APPEND ivsources ${dir_v})
+            list(APPEND ivincs -I${HELIOS_RTL_DIR}/${d})
+        endforeach()
+        foreach(p ${params})
+            list(APPEND ivparams "-P${top}.${p}")
+        endforeach()
+        set(ivstamp "${HELIOS_LINT_DIR}/${name}.icarus.ok")
+        add_custom_command(OUTPUT "${ivstamp}"
+            COMMAND ${HELIOS_ROOT}/scripts/icarus-lint "${HELIOS_LINT_DIR}/${name}.vvp"
+                    ${HELIOS_IVERILOG} ${HELIOS_VVP} -s ${top} ${ivincs} ${ivparams} ${ivsources}
+            COMMAND ${CMAKE_COMMAND} -E touch "${ivstamp}"
+            DEPENDS ${deps} ${HELIOS_ROOT}/scripts/icarus-lint
+            COMMENT "lint: iverilog ${name}"
+            VERBATIM)
+        list(APPEND stamps "${ivstamp}")
+
         # Yosys synth_xilinx; a latch left after it is an LDCE/LDPE primitive, and none is
-        # allowed. The xc7 run is part of lint. The include path goes in verilog_defaults so
-        # that the modules hierarchy -libdir loads find helios_formats.vh too.
+        # allowed, nor is any cell left unmapped (an internal $ cell). The xc7 run is part of
+        # lint. The include path goes in verilog_defaults so that the modules hierarchy -libdir
+        # loads find helios_formats.vh too. Besides the stat table: the same as JSON, the
+        # multipliers left when DSP mapping starts (<name>.mul.json; constant products have
+        # become adders by then), and the longest path through combinational cells of the
+        # mapped netlist (<name>.ltp; flip-flops, block RAMs and I/O buffers end a path).
         if(synth)
             set(ydirs "")
             set(incs "")
@@ -159,17 +206,26 @@ function(helios_rtl_targets)
                 set(out "${HELIOS_SYNTH_DIR}/${family}")
                 file(MAKE_DIRECTORY "${out}")
                 set(stat "${out}/${name}.stat")
-                add_custom_command(OUTPUT "${stat}"
+                set(sx "synth_xilinx -flatten -family ${family} -top ${top}")
+                add_custom_command(OUTPUT "${stat}" "${out}/${name}.json" "${out}/${name}.mul.json"
+                                          "${out}/${name}.ltp"
                     COMMAND ${HELIOS_YOSYS} -q -l "${out}/${name}.log" -p
-                        "verilog_defaults -add${incs}; read_verilog ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; synth_xilinx -flatten -family ${family} -top ${top}; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; tee -q -o ${stat} stat"
+                        "verilog_defaults -add${incs}; read_verilog ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; ${sx} -run begin:map_dsp; tee -q -o ${out}/${name}.mul.json stat -json; ${sx} -run map_dsp:; select -assert-none t:LDCE t:LDPE t:$_DLATCH_*; select -assert-none t:$*; tee -q -o ${stat} stat; tee -q -o ${out}/${name}.json stat -json; select -set seq t:FD* t:RAMB* t:IBUF t:OBUF t:BUFG; tee -q -o ${out}/${name}.ltp ltp w:* t:* @seq %d %u"
                     DEPENDS ${deps}
                     COMMENT "synth: yosys ${family} ${name}"
                     VERBATIM)
                 list(APPEND stats_${family} "${stat}")
             endforeach()
             list(APPEND names "${name}")
+            string(APPEND manifest "${name}|${top}|${params_csv}\n")
         endif()
     endforeach()
+
+    # What host/reports reads back: one line per synthesized variant (name|top|params). Copied
+    # only when it changes, so a reconfigure does not make the reports stale.
+    file(WRITE "${HELIOS_SYNTH_DIR}/manifest.txt.new" "${manifest}")
+    configure_file("${HELIOS_SYNTH_DIR}/manifest.txt.new" "${HELIOS_SYNTH_DIR}/manifest.txt"
+                   COPYONLY)
 
     # Every RTL file carries the house header and holds one module, named after the file.
     set(style_stamp "${HELIOS_LINT_DIR}/style.ok")

@@ -15,6 +15,9 @@
 #include "helios/tb/trace.hpp"
 #include "verilated.h"
 #include "verilated_fst_c.h"
+#ifdef HELIOS_COVERAGE
+#include "verilated_cov.h"
+#endif
 
 namespace helios::tb {
 
@@ -28,6 +31,12 @@ concept ClockedModel = requires(M m, VerilatedFstC* fst) {
     m.final();
     m.trace(fst, 99);
 };
+
+#ifdef HELIOS_COVERAGE
+// A coverage build (HELIOS_COVERAGE=ON) writes each model's counts to a file of its own in
+// $HELIOS_COVERAGE_DIR (default: the working directory), merged by scripts/coverage.
+void write_coverage(VerilatedContext& ctx);
+#endif
 
 template <ClockedModel Model>
 class Sim {
@@ -54,6 +63,9 @@ public:
         // Close first: an ASSERT_* that returns early must still leave a complete FST file.
         close_trace();
         model_->final();
+#ifdef HELIOS_COVERAGE
+        write_coverage(*ctx_);
+#endif
     }
 
     Sim(const Sim&) = delete;
