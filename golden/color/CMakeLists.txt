@@ -14,7 +14,7 @@ target_link_libraries(helios_golden_color PUBLIC helios_formats opencv_core)
 add_library(helios_color_scenes INTERFACE)
 target_include_directories(helios_color_scenes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_link_libraries(helios_color_scenes INTERFACE helios_golden_color opencv_imgproc
-    opencv_imgcodecs)
+    helios_vectors)
 
 add_executable(test_golden_color
     tests/test_rgb565.cpp

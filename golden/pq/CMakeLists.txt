@@ -11,5 +11,5 @@ target_link_libraries(helios_golden_pq PUBLIC helios_formats)
 add_executable(test_golden_pq tests/test_pq_golden.cpp tests/test_pq_stream.cpp
     tests/test_pq_divergence.cpp)
 target_link_libraries(test_golden_pq PRIVATE helios_golden_pq helios_golden_harris helios_data
-    opencv_imgcodecs GTest::gtest_main)
+    helios_vectors GTest::gtest_main)
 gtest_discover_tests(test_golden_pq PROPERTIES LABELS pq-golden DISCOVERY_TIMEOUT 30)

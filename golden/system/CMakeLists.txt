@@ -9,7 +9,7 @@ target_link_libraries(helios_golden_system PUBLIC helios_sw_system helios_golden
 # Each result of a frame against the golden model it comes from, and the main loop on it.
 add_executable(test_golden_system tests/test_system_device.cpp)
 target_link_libraries(test_golden_system PRIVATE helios_golden_system helios_data opencv_imgproc
-    opencv_imgcodecs GTest::gtest_main)
+    helios_vectors GTest::gtest_main)
 gtest_discover_tests(test_golden_system PROPERTIES LABELS system-golden)
 
 # Built, not run by ctest: wall-clock figures of docs/performance.md.

@@ -6,5 +6,5 @@ target_link_libraries(helios_golden_tm PUBLIC helios_formats opencv_core)
 
 add_executable(test_golden_tm tests/test_tm.cpp)
 target_link_libraries(test_golden_tm PRIVATE helios_golden_tm helios_golden_harris helios_data
-    opencv_imgproc opencv_imgcodecs GTest::gtest_main)
+    opencv_imgproc helios_vectors GTest::gtest_main)
 gtest_discover_tests(test_golden_tm PROPERTIES LABELS tm-golden)

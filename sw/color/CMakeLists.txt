@@ -8,5 +8,5 @@ target_link_libraries(helios_sw_color PUBLIC helios_formats)
 # Checked against cv::connectedComponentsWithStats; the golden streak finder makes the streaks.
 add_executable(test_sw_color tests/test_components.cpp)
 target_link_libraries(test_sw_color PRIVATE helios_sw_color helios_golden_color helios_data
-    opencv_imgproc opencv_imgcodecs GTest::gtest_main)
+    opencv_imgproc helios_vectors GTest::gtest_main)
 gtest_discover_tests(test_sw_color PROPERTIES LABELS color-sw)

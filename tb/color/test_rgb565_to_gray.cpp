@@ -12,6 +12,7 @@
 #include "gray_bench.hpp"
 #include "helios/golden/rgb565.hpp"
 #include "helios/tb/gtest_support.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace {
 
@@ -31,7 +32,7 @@ TEST_P(GrayStall, EveryColorAndAPhotographBitExact) {
 
     b.push(every_color(), 256, 256);
     cv::Mat rgb =
-        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png", cv::IMREAD_COLOR);
+        helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
     ASSERT_FALSE(rgb.empty());
     cv::cvtColor(rgb, rgb, cv::COLOR_BGR2RGB);
     b.push(helios::golden::rgb888_to_rgb565(rgb), rgb.cols, rgb.rows);

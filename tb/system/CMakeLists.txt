@@ -8,6 +8,6 @@ target_link_libraries(helios_tb_system PUBLIC helios_tb helios_sw_system PRIVATE
 
 add_executable(test_system_rtl tests/test_registers.cpp tests/test_system.cpp)
 target_link_libraries(test_system_rtl PRIVATE helios_tb_system helios_tb_tm helios_golden_system
-    helios_golden_color helios_data opencv_imgproc opencv_imgcodecs helios_tb_gtest
+    helios_golden_color helios_data opencv_imgproc helios_tb_gtest
     helios_model_Vhelios_top)
 gtest_discover_tests(test_system_rtl NO_PRETTY_VALUES PROPERTIES LABELS system DISCOVERY_TIMEOUT 60)

@@ -15,6 +15,7 @@
 
 #include "helios/golden/hsv_threshold.hpp"
 #include "helios/golden/rgb565.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace helios::color_scenes {
 
@@ -33,7 +34,8 @@ inline Rgb565Frame every_color() {
 
 // A photograph from vectors/, truncated to RGB565 as a camera would deliver it.
 inline Rgb565Frame photograph(const std::string& vectors_dir, const std::string& name) {
-    cv::Mat bgr = cv::imread(vectors_dir + "/" + name, cv::IMREAD_COLOR);
+    cv::Mat bgr =
+        helios::tb::vectors::load_png(vectors_dir + "/" + name, helios::tb::vectors::Channels::kColor);
     if (bgr.empty()) throw std::runtime_error("cannot read " + vectors_dir + "/" + name);
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);

@@ -11,6 +11,7 @@
 
 #include "helios/golden/hsv.hpp"
 #include "helios/golden/rgb565.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace {
 
@@ -80,7 +81,7 @@ TEST(GoldenHsv, EveryRgb888ColorEqualsOpenCv) {
 class GoldenHsvImage : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GoldenHsvImage, EqualsOpenCvOnEveryPixel) {
-    cv::Mat bgr = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/" + GetParam(), cv::IMREAD_COLOR);
+    cv::Mat bgr = helios::tb::vectors::load(GetParam(), helios::tb::vectors::Channels::kColor);
     ASSERT_FALSE(bgr.empty()) << GetParam();
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);

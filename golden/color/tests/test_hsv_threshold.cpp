@@ -13,6 +13,7 @@
 #include "helios/golden/hsv.hpp"
 #include "helios/golden/hsv_threshold.hpp"
 #include "helios/golden/rgb565.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace {
 
@@ -75,7 +76,7 @@ TEST(GoldenThreshold, EveryHsvTripleEqualsInRange) {
 
 TEST(GoldenThreshold, PhotographEqualsInRange) {
     cv::Mat bgr =
-        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png", cv::IMREAD_COLOR);
+        helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
     ASSERT_FALSE(bgr.empty());
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "helios/golden/rgb565.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace hg = helios::golden;
 
@@ -115,7 +116,7 @@ TEST(Rgb565, TruncationAndRoundTrip) {
 
 TEST(Rgb565, ColorVector) {
     const cv::Mat bgr =
-        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png", cv::IMREAD_COLOR);
+        helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
     ASSERT_FALSE(bgr.empty()) << "vectors/fruits_160x120.png";
     ASSERT_EQ(bgr.size(), cv::Size(160, 120));
     cv::Mat rgb;

@@ -14,16 +14,14 @@
 #include "helios/golden/harris.hpp"
 #include "helios/golden/pq.hpp"
 #include "helios/golden/pq_divergence.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace hg = helios::golden;
 
 namespace {
 
 cv::Mat load_gray(const std::string& name) {
-    const std::string path = std::string(HELIOS_VECTORS_DIR) + "/" + name;
-    cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (m.empty()) throw std::runtime_error("cannot read test vector " + path);
-    return m;
+    return helios::tb::vectors::load(name);
 }
 
 std::vector<helios::formats::Feature> candidates_of(const cv::Mat& gray, bool nms) {

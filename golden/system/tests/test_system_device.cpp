@@ -21,6 +21,7 @@
 #include "helios/golden/tm.hpp"
 #include "helios/sw/system/compare.hpp"
 #include "helios/sw/system/firmware.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace {
 
@@ -31,7 +32,7 @@ using sw::system::Settings;
 // that the picture shifts by (shift, shift / 2) px, the discs by (shift, 0).
 std::vector<uint16_t> frame(int shift) {
     const cv::Mat g =
-        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/aero3_640x480.png", cv::IMREAD_GRAYSCALE);
+        helios::tb::vectors::load("aero3_640x480.png", helios::tb::vectors::Channels::kGray);
     if (g.empty()) throw std::runtime_error("cannot read aero3_640x480.png");
     cv::Mat bgr;
     cv::cvtColor(g(cv::Rect(160 - shift, 120 - shift / 2, 320, 240)), bgr, cv::COLOR_GRAY2BGR);

@@ -12,13 +12,14 @@
 
 #include "helios/golden/harris.hpp"
 #include "helios/golden/tm.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace {
 
 using namespace helios::golden;
 
 cv::Mat load(const std::string& name) {
-    cv::Mat m = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/" + name, cv::IMREAD_GRAYSCALE);
+    cv::Mat m = helios::tb::vectors::load(name, helios::tb::vectors::Channels::kGray);
     if (m.empty()) throw std::runtime_error("cannot read " + name);
     return m;
 }

@@ -17,6 +17,7 @@
 #include "helios/golden/rgb565.hpp"
 #include "helios/golden/streak.hpp"
 #include "helios/sw/color/components.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace {
 
@@ -133,7 +134,7 @@ TEST(Components, RandomMasks) {
 
 TEST(Components, RealImageMasks) {
     for (const char* name : {"aero1_640x480.png", "aero3_640x480.png", "fruits_160x120.png"}) {
-        cv::Mat bgr = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/" + name, cv::IMREAD_COLOR);
+        cv::Mat bgr = helios::tb::vectors::load(name, helios::tb::vectors::Channels::kColor);
         ASSERT_FALSE(bgr.empty()) << name;
         cv::Mat rgb;
         cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);

@@ -16,6 +16,7 @@
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/random.hpp"
 #include "helios/tb/system/rtl_device.hpp"
+#include "helios/tb/vectors.hpp"
 
 namespace hs = helios::sw::system;
 namespace hr = helios::formats::regs;
@@ -38,7 +39,7 @@ std::vector<uint16_t> scene(const cv::Mat& bgr, int dx, int dy, cv::Size size) {
 }
 
 cv::Mat photograph() {
-    const cv::Mat m = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png");
+    const cv::Mat m = helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
     if (m.empty()) throw std::runtime_error("cannot read fruits_160x120.png");
     return m;
 }
@@ -155,7 +156,7 @@ TEST(SystemLockstep, SoftResetInMidFrameThenCorrectFrames) {
 // exactly; docs/system.md gives them). Frame 1 adds the template matcher's pairs of frame 0.
 TEST(SystemCycles, FullFrameOnePixelPerClock) {
     cv::Mat gray =
-        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/aero1_640x480.png", cv::IMREAD_GRAYSCALE);
+        helios::tb::vectors::load("aero1_640x480.png", helios::tb::vectors::Channels::kGray);
     ASSERT_FALSE(gray.empty());
     cv::Mat bgr;
     cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);

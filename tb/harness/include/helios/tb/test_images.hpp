@@ -11,18 +11,14 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "helios/tb/vectors.hpp"
 
 namespace helios::tb::images {
 
 // A grayscale file from vectors/ (vectors/README.md says where each comes from).
-inline cv::Mat load_vector(const std::string& name) {
-    const std::string path = std::string(HELIOS_VECTORS_DIR) + "/" + name;
-    cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (m.empty()) throw std::runtime_error("cannot read test vector " + path);
-    return m;
-}
+inline cv::Mat load_vector(const std::string& name) { return vectors::load(name); }
 
 inline cv::Mat checkerboard(int w, int h, int cell, uint8_t dark = 0, uint8_t light = 255) {
     cv::Mat m(h, w, CV_8UC1);
