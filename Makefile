@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# What users type: make, make test, make run, make lint, make synth, make profile, make format.
+# What users type: make, make test, make run, make lint, make synth, make profile, make coverage,
+# make format.
 # Every target installs missing Debian packages first (scripts/install-deps says which).
 
 BUILD  ?= build
@@ -7,7 +8,7 @@ JOBS   ?= 2
 FAMILY ?= xc7
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test lint synth run profile format format-check clean
+.PHONY: all deps configure build test lint synth run profile coverage format format-check clean
 
 all: build
 
@@ -30,9 +31,15 @@ test: build
 lint: deps configure format-check
 	cmake --build $(BUILD) -j$(JOBS) --target lint
 
-# Resource table per core for FAMILY (xc7, or xc4v for the thesis's Virtex-4).
+# Yosys synth_xilinx of every core, variant and the system top for xc4v (the thesis's FX60) and
+# xc7: build/reports/resources.json and docs/resources.md. `make synth FAMILY=xc4v` prints one
+# family's table only.
 synth: deps configure
+ifneq ($(filter command line environment,$(origin FAMILY)),)
 	cmake --build $(BUILD) -j$(JOBS) --target synth_$(FAMILY)
+else
+	cmake --build $(BUILD) -j$(JOBS) --target synth
+endif
 
 # The main job: both built-in scenarios (docs/run.md) through the on-board main loop on
 # RUN_BACKEND, into out/run/hover and out/run/track, each with an index.html of its pictures.
@@ -43,8 +50,15 @@ run: deps configure
 	$(BUILD)/helios run --scenario track --backend $(RUN_BACKEND) --out out/run/track
 	@echo "pictures: out/run/hover/index.html out/run/track/index.html"
 
-profile: build
-	$(BUILD)/helios profile --out out/profile
+# Cycles per core and for the top, simulation speed (Verilator bare, harness, FST; Icarus):
+# build/reports/profile.json, simspeed.json and docs/performance.md.
+profile: deps configure
+	cmake --build $(BUILD) -j$(JOBS) --target profile
+
+# Verilator line and toggle coverage of the whole regression, in a build of its own
+# ($(BUILD)-coverage): build/reports/coverage.txt and build/reports/coverage-html/.
+coverage: deps
+	scripts/coverage $(BUILD)-coverage $(BUILD)/reports $(JOBS)
 
 # clang-format over every C++ file git knows (.clang-format); format-check changes nothing.
 format:

@@ -4,3 +4,4 @@
 add_subdirectory(experiments)
 add_subdirectory(cli)
 add_subdirectory(tools)
+add_subdirectory(reports)

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: Apache-2.0
+// Per-module line and toggle coverage from a merged Verilator coverage file.
+#include "coverage.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "markdown.hpp"
+#include "report_io.hpp"
+
+namespace helios::reports {
+
+using nlohmann::json;
+
+namespace {
+
+// One line of a Verilator .dat: C '<\001key\002value...>' count.
+struct Point {
+    std::map<std::string, std::string> keys;
+    uint64_t count = 0;
+};
+
+std::vector<Point> parse_dat(const std::string& text, const std::string& file) {
+    std::vector<Point> points;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind("C '", 0) != 0) continue;
+        const size_t close = line.rfind('\'');
+        if (close <= 2) throw std::runtime_error(file + ": malformed line: " + line);
+        const std::string body = line.substr(3, close - 3);
+        Point p;
+        p.count = std::stoull(line.substr(close + 1));
+        size_t i = 0;
+        while (i < body.size()) {
+            if (body[i] != '\001') throw std::runtime_error(file + ": malformed key in: " + line);
+            const size_t sep = body.find('\002', i);
+            const size_t next = body.find('\001', i + 1);
+            if (sep == std::string::npos) throw std::runtime_error(file + ": key without value");
+            p.keys[body.substr(i + 1, sep - i - 1)] =
+                body.substr(sep + 1, (next == std::string::npos ? body.size() : next) - sep - 1);
+            i = next == std::string::npos ? body.size() : next;
+        }
+        points.push_back(std::move(p));
+    }
+    return points;
+}
+
+struct Tally {
+    // Key of a point across instances (file, line, column, comment): covered when any
+    // instance hit it.
+    std::map<std::tuple<std::string, int, std::string, std::string>, uint64_t> points;
+    size_t total() const { return points.size(); }
+    size_t hit() const {
+        return static_cast<size_t>(std::count_if(points.begin(), points.end(),
+                                                 [](const auto& p) { return p.second > 0; }));
+    }
+};
+
+std::string relative(const std::string& file, const std::string& rtl_root) {
+    const size_t at = file.find(rtl_root);
+    return at == std::string::npos ? file : "rtl" + file.substr(at + rtl_root.size());
+}
+
+}  // namespace
+
+CoverageReport summarize_coverage(const std::filesystem::path& dat,
+                                  const std::filesystem::path& rtl_root, double min_line) {
+    const std::vector<Point> points = parse_dat(read_text(dat), dat.string());
+    if (points.empty()) throw std::runtime_error(dat.string() + ": no coverage points");
+    std::string root = std::filesystem::weakly_canonical(rtl_root).string();
+    std::map<std::string, Tally> line, toggle;
+    std::map<std::string, std::string> file_of;
+    for (const Point& p : points) {
+        const auto page = p.keys.find("page");
+        if (page == p.keys.end()) continue;
+        const std::string& pg = page->second;
+        const size_t slash = pg.find('/');
+        if (slash == std::string::npos) continue;
+        const std::string kind = pg.substr(0, slash), module = pg.substr(slash + 1);
+        const std::string file = p.keys.count("f") ? p.keys.at("f") : "";
+        // Only the RTL's own modules: test benches and Verilator's internals are not reported.
+        if (file.find(root) == std::string::npos) continue;
+        const int l = p.keys.count("l") ? std::stoi(p.keys.at("l")) : 0;
+        const std::string col = p.keys.count("n") ? p.keys.at("n") : "";
+        const std::string what = p.keys.count("o") ? p.keys.at("o") : "";
+        auto key = std::make_tuple(relative(file, root), l, col, what);
+        Tally* t = kind == "v_line" ? &line[module] : kind == "v_toggle" ? &toggle[module] : nullptr;
+        if (!t) continue;
+        t->points[key] += p.count;
+        file_of[module] = relative(file, root);
+    }
+    CoverageReport r;
+    json modules = json::array();
+    Table tab({"module", "file", "line points", "hit", "line %", "toggle points", "hit",
+               "toggle %"},
+              "llrrrrrr");
+    std::string uncovered;
+    for (const auto& [module, file] : file_of) {
+        const Tally& l = line[module];
+        const Tally& t = toggle[module];
+        const double lp = l.total() ? 100.0 * l.hit() / l.total() : 100.0;
+        const double tp = t.total() ? 100.0 * t.hit() / t.total() : 100.0;
+        tab.row({module, file, std::to_string(l.total()), std::to_string(l.hit()), fixed(lp, 1),
+                 std::to_string(t.total()), std::to_string(t.hit()), fixed(tp, 1)});
+        modules.push_back({{"module", module},
+                           {"file", file},
+                           {"line_points", l.total()},
+                           {"line_hit", l.hit()},
+                           {"line_percent", lp},
+                           {"toggle_points", t.total()},
+                           {"toggle_hit", t.hit()},
+                           {"toggle_percent", tp}});
+        if (lp < min_line) r.below.push_back(module);
+        std::set<std::pair<std::string, int>> missed;
+        for (const auto& [k, c] : l.points)
+            if (c == 0) missed.insert({std::get<0>(k), std::get<1>(k)});
+        if (!missed.empty()) {
+            uncovered += module + ":";
+            for (const auto& [f, ln] : missed) {
+                uncovered += ' ';
+                uncovered += std::to_string(ln);
+            }
+            uncovered += "\n";
+        }
+    }
+    r.text = "Verilator line and toggle coverage of the whole regression (make coverage), per "
+             "module; a point counts as hit when any instance hit it.\n\n" +
+             tab.str() + "\nLines never reached (module: line numbers in its file):\n" +
+             (uncovered.empty() ? std::string("none\n") : uncovered);
+    if (!r.below.empty()) {
+        r.text += "\nBelow " + fixed(min_line, 0) + " % line coverage:";
+        for (const auto& m : r.below) r.text += " " + m;
+        r.text += "\n";
+    }
+    r.json = {{"schema", "helios-coverage/1"}, {"min_line_percent", min_line}, {"modules", modules}};
+    return r;
+}
+
+void check_coverage(const json& c) {
+    if (c.value("schema", "") != "helios-coverage/1")
+        throw std::runtime_error("coverage.json: schema is not helios-coverage/1");
+    if (c.at("modules").empty()) throw std::runtime_error("coverage.json: no modules");
+    for (const json& m : c.at("modules"))
+        for (const char* k : {"module", "line_points", "line_hit", "toggle_points", "toggle_hit"})
+            if (!m.contains(k)) throw std::runtime_error(std::string("coverage.json: no ") + k);
+}
+
+}  // namespace helios::reports

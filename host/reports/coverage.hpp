@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: Apache-2.0
+// Per-module line and toggle coverage from a merged Verilator coverage file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace helios::reports {
+
+struct CoverageReport {
+    std::string text;                // coverage.txt
+    nlohmann::json json;             // coverage.json
+    std::vector<std::string> below;  // modules under the line-coverage floor
+};
+
+// Points of files under rtl_root only, grouped by module (one module per file).
+CoverageReport summarize_coverage(const std::filesystem::path& dat,
+                                  const std::filesystem::path& rtl_root, double min_line);
+void check_coverage(const nlohmann::json& coverage);
+
+}  // namespace helios::reports

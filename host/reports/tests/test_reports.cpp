@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: Apache-2.0
+// helios_report's pieces: the docs' generated regions, the cell classification, the coverage
+// summary and the rendered tables.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "coverage.hpp"
+#include "markdown.hpp"
+#include "render.hpp"
+#include "report_io.hpp"
+#include "resources.hpp"
+
+namespace hr = helios::reports;
+using nlohmann::json;
+
+namespace {
+
+TEST(ReportRegion, ReplacesOnlyBetweenTheMarkers) {
+    const std::string page =
+        "# T\nhand above\n<!-- BEGIN GENERATED: x -->\nold\n<!-- END GENERATED: x -->\nhand below\n";
+    const std::string out = hr::replace_region(page, "x", "new table");
+    EXPECT_EQ(out,
+              "# T\nhand above\n<!-- BEGIN GENERATED: x -->\nnew table\n<!-- END GENERATED: x "
+              "-->\nhand below\n");
+    // Regenerating is idempotent.
+    EXPECT_EQ(hr::replace_region(out, "x", "new table"), out);
+    EXPECT_THROW(hr::replace_region(page, "y", "t"), std::runtime_error);
+}
+
+TEST(ReportCells, EveryLutOccupyingCellCounts) {
+    const json cells = {{"LUT4", 100}, {"INV", 7},  {"FDRE", 50},   {"RAMB16", 2},
+                        {"DSP48", 3},  {"MUXCY", 9}, {"SRL16E", 4}, {"RAM16X1D", 5},
+                        {"IBUF", 10},  {"MUXF5", 2}};
+    const json r = hr::classify_cells(cells, "xc4v");
+    EXPECT_EQ(r["luts"], 100 + 7 + 4 + 2 * 5);
+    EXPECT_EQ(r["inv"], 7);
+    EXPECT_EQ(r["srl_luts"], 4);
+    EXPECT_EQ(r["lutram_luts"], 10);
+    EXPECT_EQ(r["ffs"], 50);
+    EXPECT_EQ(r["bram18"], 2);
+    EXPECT_EQ(r["dsps"], 3);
+    EXPECT_EQ(hr::classify_cells({{"RAMB36E1", 3}, {"RAMB18E1", 1}}, "xc7")["bram18"], 7);
+    EXPECT_THROW(hr::classify_cells({{"FANCY_NEW_CELL", 1}}, "xc7"), std::runtime_error);
+}
+
+TEST(ReportNumbers, Grouping) {
+    EXPECT_EQ(hr::grouped(19236), "19,236");
+    EXPECT_EQ(hr::grouped(-1234567), "-1,234,567");
+    EXPECT_EQ(hr::grouped(12), "12");
+    EXPECT_EQ(hr::fixed(3333.333, 1), "3,333.3");
+    EXPECT_EQ(hr::fixed(0.9996, 3), "1.000");
+    EXPECT_EQ(hr::percent(19236, 50560), "38.0 %");
+}
+
+// A merged coverage file of two instances of one module: a point hit in one instance is hit.
+TEST(ReportCoverage, PerModuleAcrossInstances) {
+    const auto dir = std::filesystem::temp_directory_path() / "helios_report_cov";
+    std::filesystem::create_directories(dir / "rtl");
+    const std::string rtl = std::filesystem::weakly_canonical(dir / "rtl").string();
+    auto point = [&](const char* kind, int line, const char* what, const char* inst, int count) {
+        return std::string("C '\001t\002x\001page\002") + kind + "/m\001f\002" + rtl + "/a/m.v" +
+               "\001l\002" + std::to_string(line) + "\001n\0020\001o\002" + what + "\001h\002" +
+               inst + "' " + std::to_string(count) + "\n";
+    };
+    const std::string dat = "# SystemC::Coverage-3\n" + point("v_line", 10, "block", "top.u0", 0) +
+                            point("v_line", 10, "block", "top.u1", 3) +
+                            point("v_line", 12, "if", "top.u0", 0) +
+                            point("v_line", 12, "if", "top.u1", 0) +
+                            point("v_toggle", 0, "q:0->1", "top.u0", 1);
+    std::ofstream(dir / "cov.dat") << dat;
+    const hr::CoverageReport r = hr::summarize_coverage(dir / "cov.dat", dir / "rtl", 90.0);
+    ASSERT_EQ(r.json["modules"].size(), 1u);
+    EXPECT_EQ(r.json["modules"][0]["line_points"], 2);
+    EXPECT_EQ(r.json["modules"][0]["line_hit"], 1);
+    EXPECT_EQ(r.json["modules"][0]["toggle_hit"], 1);
+    ASSERT_EQ(r.below.size(), 1u);
+    EXPECT_NE(r.text.find("m: 12"), std::string::npos) << r.text;
+    EXPECT_NO_THROW(hr::check_coverage(r.json));
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ReportResources, TablesCarryTheAnchors) {
+    const json cells = {{"LUT4", 900}, {"FDRE", 1000}, {"RAMB16", 3}, {"DSP48", 6}};
+    json e = hr::classify_cells(cells, "xc4v");
+    e["multipliers"] = 6;
+    e["multipliers_in_dsp"] = true;
+    e["path_cells"] = 12;
+    e["srl_inference"] = false;
+    const json r = {{"schema", "helios-resources/1"},
+                    {"families", {"xc4v", "xc7"}},
+                    {"cores", {{{"name", "harris_core"}, {"xc4v", e}, {"xc7", e}},
+                               {{"name", "helios_top"}, {"xc4v", e}, {"xc7", e}}}},
+                    {"anchors", hr::resource_anchors()}};
+    const std::string md = hr::render_resources(r);
+    for (const char* s : {"19,236", "16,784", "15,818", "50,560", "3,522", "3,254", "979",
+                          "1,463", "1.8 %"})
+        EXPECT_NE(md.find(s), std::string::npos) << s;
+    json bad = r;
+    bad["cores"][0]["xc7"].erase("ffs");
+    EXPECT_ANY_THROW(hr::check_resources(bad));
+}
+
+}  // namespace
