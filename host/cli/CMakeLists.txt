@@ -11,8 +11,10 @@ add_executable(helios
     run_input.cpp
     run_output.cpp
     run_scenario.cpp)
-target_link_libraries(helios PRIVATE helios_tb_harris helios_tb_color helios_model_Vharris_core
-    helios_model_Vrgb565_to_gray helios_golden_system helios_tb_system helios_sw_system helios_experiments
+target_link_libraries(helios PRIVATE helios_tb_harris helios_tb_color helios_tb_pq helios_tb_tm
+    helios_model_Vharris_core helios_model_Vrgb565_to_gray helios_model_Vcolor_path
+    helios_model_Vpq_core helios_model_Vtm_core helios_model_Vtm_core_p1 helios_model_Vtm_core_p2
+    helios_model_Vtm_core_p8 helios_golden_system helios_tb_system helios_sw_system helios_experiments
     helios_data CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs
     opencv_videoio)
 set_target_properties(helios PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -51,9 +51,10 @@ std::string Scoreboard::describe(const Expected& e) const {
 void Scoreboard::check(const Beat& actual, uint64_t cycle) {
     if (!ok()) return;
     const size_t index = matched_;
-    const std::string where = " at cycle " + std::to_string(cycle);
+    // Built only on a failure: this runs on every handshake of every checked stream.
+    auto where = [cycle] { return " at cycle " + std::to_string(cycle); };
     if (queue_.empty()) {
-        error_ = name_ + ": unexpected extra item " + std::to_string(index) + where +
+        error_ = name_ + ": unexpected extra item " + std::to_string(index) + where() +
                  " (nothing more was expected): got " +
                  beat_text(actual.data, actual.last, actual.user, 1);
         return;
@@ -63,7 +64,7 @@ void Scoreboard::check(const Beat& actual, uint64_t cycle) {
                       (!check_sideband_ || (actual.last == e.last && actual.user == e.user));
     if (!same) {
         const int digits = std::max(hex_len(e.data), hex_len(actual.data));
-        error_ = name_ + ": mismatch at item " + std::to_string(index) + describe(e) + where +
+        error_ = name_ + ": mismatch at item " + std::to_string(index) + describe(e) + where() +
                  ": expected " + beat_text(e.data, e.last, e.user, digits) + ", got " +
                  beat_text(actual.data, actual.last, actual.user, digits) +
                  (check_sideband_ ? "" : " (sideband not checked)");
