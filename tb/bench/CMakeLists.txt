@@ -39,3 +39,11 @@ target_link_libraries(bench_sim PRIVATE helios_tb_harris helios_tb_color helios_
     helios_model_Vcolor_path helios_model_Vtm_core helios_model_Vhelios_top benchmark::benchmark
     opencv_imgproc)
 add_dependencies(bench_sim icarus_benches)
+
+# ctest: Icarus and Verilator agree on every output beat of the benches above (label icarus).
+add_executable(test_icarus test_icarus.cpp)
+target_compile_definitions(test_icarus PRIVATE HELIOS_ICARUS_DIR="${HELIOS_ICARUS_DIR}")
+target_link_libraries(test_icarus PRIVATE helios_verilator_rt helios_model_Vharris_core
+    helios_model_Vrgb565_to_gray helios_model_Vcolor_path GTest::gtest_main)
+add_dependencies(test_icarus icarus_benches)
+gtest_discover_tests(test_icarus PROPERTIES LABELS icarus)

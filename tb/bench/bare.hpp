@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -43,7 +44,9 @@ public:
     template <class Stim>
     void run(Stim& s, uint64_t cycles) {
         for (uint64_t i = 0; i < cycles; ++i) {
-            s.sample(*m_);
+            // Outputs are sampled out of reset only, as the Icarus benches do: before the first
+            // edge they hold Verilator's random initial values.
+            if (!m_->rst) s.sample(*m_);
             m_->clk = 1;
             m_->eval();
             if (fst_) fst_->dump(t_);
@@ -62,6 +65,18 @@ private:
     std::unique_ptr<VerilatedFstC> fst_;
     uint64_t t_ = 0;
 };
+
+// One output beat folded into a stream's hash, as tb/icarus/*_tb.v do: hash * 961 + tdata * 31 +
+// {tlast, tuser}, modulo 2^32. Comparing hashes compares every beat's data and sideband.
+inline uint32_t fold(uint32_t hash, uint32_t data, unsigned last, unsigned user) {
+    return hash * 961u + data * 31u + ((last & 1u) << 1 | (user & 1u));
+}
+
+inline std::string hex32(uint32_t v) {
+    char b[9];
+    std::snprintf(b, sizeof b, "%08x", v);
+    return b;
+}
 
 // The raster stimulus of the Icarus benches: pixel (x, y) of frame f is pixel(x, y, f),
 // presented whenever the previous one was taken; every output always ready.
@@ -100,10 +115,17 @@ template <class M>  // Vharris_core
 struct HarrisStim {
     Raster r;
     uint64_t feats = 0, strengths = 0;
+    uint32_t feat_hash = 0, str_hash = 0;
     void sample(M& m) {
         r.sample(m.s_axis_tvalid, m.s_axis_tready);
         feats += m.m_axis_feat_tvalid;
         strengths += m.m_axis_strength_tvalid;
+        if (m.m_axis_feat_tvalid)
+            feat_hash = fold(feat_hash, m.m_axis_feat_tdata, m.m_axis_feat_tlast,
+                             m.m_axis_feat_tuser);
+        if (m.m_axis_strength_tvalid)
+            str_hash = fold(str_hash, m.m_axis_strength_tdata, m.m_axis_strength_tlast,
+                            m.m_axis_strength_tuser);
     }
     void drive(M& m) {
         if (!r.advance()) return;
@@ -124,7 +146,8 @@ struct HarrisStim {
     }
     std::string counts() const {
         return "pixels=" + std::to_string(r.in) + " features=" + std::to_string(feats) +
-               " strengths=" + std::to_string(strengths);
+               " strengths=" + std::to_string(strengths) + " feat_hash=" + hex32(feat_hash) +
+               " str_hash=" + hex32(str_hash);
     }
 };
 
@@ -137,9 +160,11 @@ template <class M>  // Vrgb565_to_gray
 struct GrayStim {
     Raster r;
     uint64_t out = 0;
+    uint32_t hash = 0;
     void sample(M& m) {
         r.sample(m.s_axis_tvalid, m.s_axis_tready);
         out += m.m_axis_tvalid;
+        if (m.m_axis_tvalid) hash = fold(hash, m.m_axis_tdata, m.m_axis_tlast, m.m_axis_tuser);
     }
     void drive(M& m) {
         if (!r.advance()) return;
@@ -153,7 +178,8 @@ struct GrayStim {
         m.m_axis_tready = 1;
     }
     std::string counts() const {
-        return "pixels=" + std::to_string(r.in) + " outputs=" + std::to_string(out);
+        return "pixels=" + std::to_string(r.in) + " outputs=" + std::to_string(out) +
+               " hash=" + hex32(hash);
     }
 };
 
@@ -161,9 +187,11 @@ template <class M>  // Vcolor_path
 struct ColorStim {
     Raster r;
     uint64_t out = 0;
+    uint32_t hash = 0;
     void sample(M& m) {
         r.sample(m.s_axis_tvalid, m.s_axis_tready);
         out += m.m_axis_tvalid;
+        if (m.m_axis_tvalid) hash = fold(hash, m.m_axis_tdata, m.m_axis_tlast, m.m_axis_tuser);
     }
     void drive(M& m) {
         if (!r.advance()) return;
@@ -188,7 +216,8 @@ struct ColorStim {
         m.err_clear_i = 0;
     }
     std::string counts() const {
-        return "pixels=" + std::to_string(r.in) + " records=" + std::to_string(out);
+        return "pixels=" + std::to_string(r.in) + " records=" + std::to_string(out) +
+               " hash=" + hex32(hash);
     }
 };
 

@@ -18,7 +18,9 @@
 #include "Vharris_core.h"
 #include "Vhelios_top.h"
 #include "Vrgb565_to_gray.h"
+#include "Vtm_core.h"
 #include "bare.hpp"
+#include "icarus_run.hpp"
 #include "color_path_bench.hpp"
 #include "gray_bench.hpp"
 #include "harris_bench.hpp"
@@ -197,41 +199,26 @@ void harness_top(benchmark::State& state, bool trace) {
 // Icarus Verilog running tb/icarus/<core>_tb.v for a fixed number of cycles, timed from outside
 // (vvp's start-up, well under 0.1 s, included). The bench prints its handshake counts, which
 // must equal the bare Verilator loop's over the same cycles: the same RTL on the same stimulus.
-template <class M, class Stim>
+template <class M, template <class> class Stim>
 void icarus(benchmark::State& state, const std::string& core, uint64_t cycles_run) {
     const std::string vvp = std::string(HELIOS_ICARUS_DIR) + "/" + core + "_tb.vvp";
-    const std::string out = (fs::temp_directory_path() / ("helios_icarus_" + core + ".txt")).string();
     uint64_t cycles = 0;
+    std::string line;
     for (auto _ : state) {
-        const std::string cmd =
-            "vvp -n " + vvp + " +cycles=" + std::to_string(cycles_run) + " > " + out;
-        if (std::system(cmd.c_str()) != 0) {
-            state.SkipWithError(("vvp failed: " + cmd).c_str());
+        try {
+            line = icarus_line(vvp, cycles_run);
+        } catch (const std::exception& e) {
+            state.SkipWithError(e.what());
             return;
         }
         cycles += cycles_run + 4;
     }
     rate(state, cycles);
-    // The same counts from Verilator.
-    Bare<M> b;
-    Stim s;
-    Stim::setup(b.m());
-    b.run(s, 4);
-    b.m().rst = 0;
-    b.run(s, cycles_run);
-    std::FILE* f = std::fopen(out.c_str(), "r");
-    char line[256] = {};
-    const bool got = f && std::fgets(line, sizeof line, f);
-    if (f) std::fclose(f);
-    fs::remove(out);
-    std::string icarus_line = got ? line : "";
-    while (!icarus_line.empty() && (icarus_line.back() == '\n' || icarus_line.back() == '\r'))
-        icarus_line.pop_back();
-    const std::string expect = "cycles=" + std::to_string(cycles_run) + " " + s.counts();
-    if (icarus_line != expect)
-        state.SkipWithError(("Icarus and Verilator differ: '" + icarus_line + "' against '" +
-                             expect + "'")
-                                .c_str());
+    // The same counts and output hashes from Verilator (test_icarus asserts this in ctest).
+    const std::string expect = verilator_line<M, Stim>(cycles_run);
+    if (line != expect)
+        state.SkipWithError(
+            ("Icarus and Verilator differ: '" + line + "' against '" + expect + "'").c_str());
 }
 
 }  // namespace
@@ -242,9 +229,9 @@ void bare_harris(benchmark::State& s, bool t) { bare<Vharris_core, HarrisStim<Vh
 void bare_gray(benchmark::State& s, bool t) { bare<Vrgb565_to_gray, GrayStim<Vrgb565_to_gray>>(s, "gray", t); }
 void bare_color(benchmark::State& s, bool t) { bare<Vcolor_path, ColorStim<Vcolor_path>>(s, "color", t); }
 void bare_top(benchmark::State& s, bool t) { bare<Vhelios_top, TopStim<Vhelios_top>>(s, "top", t); }
-void icarus_harris(benchmark::State& s) { icarus<Vharris_core, HarrisStim<Vharris_core>>(s, "harris_core", 10'000); }
-void icarus_gray(benchmark::State& s) { icarus<Vrgb565_to_gray, GrayStim<Vrgb565_to_gray>>(s, "rgb565_to_gray", 100'000); }
-void icarus_color(benchmark::State& s) { icarus<Vcolor_path, ColorStim<Vcolor_path>>(s, "color_path", 30'000); }
+void icarus_harris(benchmark::State& s) { icarus<Vharris_core, HarrisStim>(s, "harris_core", 10'000); }
+void icarus_gray(benchmark::State& s) { icarus<Vrgb565_to_gray, GrayStim>(s, "rgb565_to_gray", 100'000); }
+void icarus_color(benchmark::State& s) { icarus<Vcolor_path, ColorStim>(s, "color_path", 30'000); }
 }  // namespace
 
 #define HELIOS_SPEED(fn, how, core, trace) \

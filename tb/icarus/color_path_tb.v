@@ -4,8 +4,9 @@
 `default_nettype none
 
 // Frames of W x H pixels, pixel (x, y) of frame f = (977x + 1291y + 31f) mod 65536, presented
-// one per clock whenever the core is ready, the output always ready, two colour boxes; runs +cycles=N clocks after
-// reset and prints the handshake counts, which bench_sim's bare loop reproduces exactly.
+// one per clock whenever the core is ready, the output always ready, two colour boxes; runs
+// +cycles=N clocks after reset and prints the handshake counts and output hashes, which
+// bench_sim's bare loop and test_icarus reproduce exactly.
 module color_path_tb;
   localparam integer W = 64; // frame width, the bare loop's kFrameW
   localparam integer H = 48; // frame height, the bare loop's kFrameH
@@ -40,10 +41,16 @@ module color_path_tb;
 
   integer x = 0, y = 0, f = 0, cycles = 0, max_cycles = 0, pixels_in = 0, outs = 0;
 
+  // Every output beat folded into a 32-bit hash (hash * 961 + tdata * 31 + {tlast, tuser},
+  // modulo 2^32), so the printed line compares data as well as counts (bench/bare.hpp: fold).
+  reg [31:0] hash = 32'd0;
+  wire [31:0] hash_d = m_tvalid ? hash * 32'd961 + m_tdata * 32'd31 + {m_tlast, m_tuser} : hash;
+
   // The next pixel goes on the bus once the current one is taken (or none is on it).
   always @(posedge clk) begin
     if (!rst) begin
       cycles <= cycles + 1;
+      hash <= hash_d;
       if (tvalid && tready) pixels_in <= pixels_in + 1;
       if (m_tvalid) outs <= outs + 1;
       if (!tvalid || tready) begin
@@ -64,8 +71,8 @@ module color_path_tb;
         end
       end
       if (cycles + 1 == max_cycles) begin
-        $display("cycles=%0d pixels=%0d records=%0d", cycles + 1,
-                 pixels_in + (tvalid && tready), outs + m_tvalid);
+        $display("cycles=%0d pixels=%0d records=%0d hash=%08x", cycles + 1,
+                 pixels_in + (tvalid && tready), outs + m_tvalid, hash_d);
         $finish;
       end
     end

@@ -5,7 +5,8 @@
 
 // Frames of W x H pixels, pixel (x, y) of frame f = (7x + 13y + f) mod 256, presented one per
 // clock whenever the core is ready, every output always ready; runs +cycles=N clocks after reset
-// and prints the handshake counts, which bench_sim's bare loop reproduces exactly.
+// and prints the handshake counts and output hashes, which bench_sim's bare loop and
+// test_icarus reproduce exactly.
 module harris_core_tb;
   localparam integer W = 64; // frame width (width_i), the bare loop's kFrameW
   localparam integer H = 48; // frame height (height_i), the bare loop's kFrameH
@@ -40,10 +41,22 @@ module harris_core_tb;
 
   integer x = 0, y = 0, f = 0, cycles = 0, max_cycles = 0, pixels_in = 0, feats = 0, strengths = 0;
 
+  // Every output beat folded into a 32-bit hash (hash * 961 + tdata * 31 + {tlast, tuser},
+  // modulo 2^32), so the printed line compares data as well as counts (bench/bare.hpp: fold).
+  reg [31:0] feat_hash = 32'd0;
+  wire [31:0] feat_hash_d =
+      feat_tvalid ? feat_hash * 32'd961 + feat_tdata * 32'd31 + {feat_tlast, feat_tuser}
+                  : feat_hash;
+  reg [31:0] str_hash = 32'd0;
+  wire [31:0] str_hash_d =
+      str_tvalid ? str_hash * 32'd961 + str_tdata * 32'd31 + {str_tlast, str_tuser} : str_hash;
+
   // The next pixel goes on the bus once the current one is taken (or none is on it).
   always @(posedge clk) begin
     if (!rst) begin
       cycles <= cycles + 1;
+      feat_hash <= feat_hash_d;
+      str_hash <= str_hash_d;
       if (tvalid && tready) pixels_in <= pixels_in + 1;
       if (feat_tvalid) feats <= feats + 1;
       if (str_tvalid) strengths <= strengths + 1;
@@ -65,8 +78,9 @@ module harris_core_tb;
         end
       end
       if (cycles + 1 == max_cycles) begin
-        $display("cycles=%0d pixels=%0d features=%0d strengths=%0d", cycles + 1,
-                 pixels_in + (tvalid && tready), feats + feat_tvalid, strengths + str_tvalid);
+        $display("cycles=%0d pixels=%0d features=%0d strengths=%0d feat_hash=%08x str_hash=%08x",
+                 cycles + 1, pixels_in + (tvalid && tready), feats + feat_tvalid,
+                 strengths + str_tvalid, feat_hash_d, str_hash_d);
         $finish;
       end
     end
