@@ -225,6 +225,7 @@ int run_profile(const ProfileOptions& opt) {
         json e = stream_entry("pq_core", "the photograph's Harris features, D = 8",
                               tb::measure_cycles(b.source(), b.sink()), b.sim().cycle(), s);
         e["list_words"] = b.sink().received();
+        e["pixel_stream"] = false;
         cores.push_back(e);
     }
 
@@ -238,8 +239,9 @@ int run_profile(const ProfileOptions& opt) {
     sweep.push_back(tm_alone<Vtm_core>(4, 3, gray, next));
     sweep.push_back(tm_alone<Vtm_core_p8>(8, 3, gray, next));
     json camera = json::array();
-    camera.push_back(tm_with_camera<Vtm_core>(4, 3, gray, next, 4000));
-    camera.push_back(tm_with_camera<Vtm_core_p8>(8, 3, gray, next, 4000));
+    const int offered = opt.quick ? 400 : 4000;
+    camera.push_back(tm_with_camera<Vtm_core>(4, 3, gray, next, offered));
+    if (!opt.quick) camera.push_back(tm_with_camera<Vtm_core_p8>(8, 3, gray, next, offered));
 
     // The system top: two 640x480 frames through the on-board software's RTL back end; the
     // second also matches the first frame's features.

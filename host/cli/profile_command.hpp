@@ -11,6 +11,9 @@ struct ProfileOptions {
     std::string image;  // a 640x480 grayscale-readable photograph
     std::string out = "out/profile";
     int repeats = 3;
+    // CI's check of the report (scripts/check-reports): the camera-overlap runs on 400 features
+    // and P = 4 only; every other figure is the full run's.
+    bool quick = false;
 };
 
 int run_profile(const ProfileOptions& opt);

@@ -50,15 +50,20 @@ std::string render_profile(const json& p) {
     Table t({"core", "stimulus", "first in to first out", "last in to last out", "cycles / frame",
              "pixels / clock", "us / frame at 100 MHz", "fps at 100 MHz"},
             "llrrrrrr");
-    for (const json& c : p.at("cores"))
+    for (const json& c : p.at("cores")) {
+        // A core fed feature words (pq_core) has no frame rate of its own.
+        const bool pixels = c.value("pixel_stream", true);
         t.row({"`" + c.at("name").get<std::string>() + "`", c.at("stimulus"),
                n(c.at("first_in_to_first_out")), n(c.at("last_in_to_last_out")),
-               n(c.at("cycles_per_frame")), fixed(c.at("pixels_per_clock"), 4),
-               fixed(c.at("frame_us_at_100mhz"), 1), fixed(c.at("fps_at_100mhz"), 1)});
+               n(c.at("cycles_per_frame")), pixels ? fixed(c.at("pixels_per_clock"), 4) : "-",
+               fixed(c.at("frame_us_at_100mhz"), 1),
+               pixels ? fixed(c.at("fps_at_100mhz"), 1) : "-"});
+    }
     s += t.str();
     s += "\nCycles are handshake edges of the harness (`tb::FrameCycles`): first in to first out "
          "is the latency, last in to last out the drain, cycles per frame counts both end "
-         "edges. For `pq_core` the beats are feature words and the output is its list.\n";
+         "edges. For `pq_core` the beats are feature words and the output is its list: its "
+         "row is the time it adds after a frame's last feature, not a frame rate.\n";
 
     s += "\n### Template matching: cycles per feature against the number of PEs\n\n";
     const json& th = p.at("thesis");
