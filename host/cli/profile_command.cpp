@@ -169,16 +169,17 @@ int run_profile(const ProfileOptions& opt) {
             b.push_frame(gray, {640, 480, 0, true});
             check(b.run(10'000'000) && b.passed(), "harris_core", b.summary());
         });
-        json e = stream_entry("harris_core", "aero1 640x480, threshold 0, NMS",
-                              b.strength_cycles(), b.sim().cycle(), s);
+        json e = stream_entry("harris_core", "aero1 640x480, threshold 0, NMS", b.strength_cycles(),
+                              b.sim().cycle(), s);
         const tb::FrameCycles fc = b.feature_cycles();
         e["features"] = fc.frame_cycles() ? b.features().received() - 1 : 0;
         e["feature_stream"] = {{"first_in_to_first_out", fc.latency()},
                                {"last_in_to_last_out", fc.drain()}};
         double golden_s = 1e30;
         for (int i = 0; i < std::max(1, opt.repeats); ++i)
-            golden_s =
-                std::min(golden_s, seconds([&] { (void)golden::harris(gray, {640, 480, 0, true}); }));
+            golden_s = std::min(golden_s, seconds([&] {
+                                    (void)golden::harris(gray, {640, 480, 0, true});
+                                }));
         e["golden_seconds"] = golden_s;
         cores.push_back(e);
     }
@@ -290,36 +291,41 @@ int run_profile(const ProfileOptions& opt) {
          {{"fps", 30},
           {"features_per_frame", 2636},
           {"cycles_per_feature", 3000},
-          {"source", "thesis section 3.4: 2636 features per frame at 30 fps; a search in about "
-                     "3000 clock cycles or 30 us"}}},
+          {"source",
+           "thesis section 3.4: 2636 features per frame at 30 fps; a search in about "
+           "3000 clock cycles or 30 us"}}},
         {"limits",
          {{"one_pixel_per_clock_fps_640x480", kClockHz / (640.0 * 480.0)},
-          {"note", "the SRAM bound of matching is the P = 8 row of tm.pe_sweep: one port read "
-                   "per clock"}}},
+          {"note",
+           "the SRAM bound of matching is the P = 8 row of tm.pe_sweep: one port read "
+           "per clock"}}},
     };
     out.write_text("profile.json", j.dump(2) + "\n");
 
-    std::printf("%-16s %12s %10s %10s %8s %10s %12s\n", "core", "cycles", "first", "last",
-                "px/clk", "fps@100M", "Mcycles/s");
+    std::printf("%-16s %12s %10s %10s %8s %10s %12s\n", "core", "cycles", "first", "last", "px/clk",
+                "fps@100M", "Mcycles/s");
     for (const json& c : cores)
-        std::printf("%-16s %12llu %10lld %10lld %8.4f %10.1f %12.2f\n",
-                    c["name"].get<std::string>().c_str(), c["cycles_per_frame"].get<unsigned long long>(),
-                    c["first_in_to_first_out"].get<long long>(),
-                    c["last_in_to_last_out"].get<long long>(), c["pixels_per_clock"].get<double>(),
-                    c["fps_at_100mhz"].get<double>(), c["harness_mcycles_per_second"].get<double>());
+        std::printf(
+            "%-16s %12llu %10lld %10lld %8.4f %10.1f %12.2f\n",
+            c["name"].get<std::string>().c_str(), c["cycles_per_frame"].get<unsigned long long>(),
+            c["first_in_to_first_out"].get<long long>(), c["last_in_to_last_out"].get<long long>(),
+            c["pixels_per_clock"].get<double>(), c["fps_at_100mhz"].get<double>(),
+            c["harness_mcycles_per_second"].get<double>());
     for (const json& t : sweep)
         std::printf("tm_core P=%u: %.1f cycles per feature, first result after %llu cycles\n",
                     t["p"].get<unsigned>(), t["cycles_per_feature"].get<double>(),
                     t["first_in_to_first_out"].get<unsigned long long>());
     for (const json& t : camera)
-        std::printf("tm_core P=%u with the camera writing: %.1f cycles per feature, %llu of %d "
-                    "matched within a frame period\n",
-                    t["p"].get<unsigned>(), t["cycles_per_feature"].get<double>(),
-                    t["matched_within_frame_period"].get<unsigned long long>(),
-                    t["features_offered"].get<int>());
+        std::printf(
+            "tm_core P=%u with the camera writing: %.1f cycles per feature, %llu of %d "
+            "matched within a frame period\n",
+            t["p"].get<unsigned>(), t["cycles_per_feature"].get<double>(),
+            t["matched_within_frame_period"].get<unsigned long long>(),
+            t["features_offered"].get<int>());
     for (const json& f : sys_frames)
-        std::printf("helios_top frame %d: %llu cycles, %.0f fps at 100 MHz\n", f["frame"].get<int>(),
-                    f["cycles"].get<unsigned long long>(), f["fps_at_100mhz"].get<double>());
+        std::printf("helios_top frame %d: %llu cycles, %.0f fps at 100 MHz\n",
+                    f["frame"].get<int>(), f["cycles"].get<unsigned long long>(),
+                    f["fps_at_100mhz"].get<double>());
     std::printf("profile: wrote %s/profile.json (cycles exact; wall-clock figures of this run)\n",
                 out.path().c_str());
     return 0;

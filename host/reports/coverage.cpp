@@ -90,16 +90,18 @@ CoverageReport summarize_coverage(const std::filesystem::path& dat,
         const std::string col = p.keys.count("n") ? p.keys.at("n") : "";
         const std::string what = p.keys.count("o") ? p.keys.at("o") : "";
         auto key = std::make_tuple(relative(file, root), l, col, what);
-        Tally* t = kind == "v_line" ? &line[module] : kind == "v_toggle" ? &toggle[module] : nullptr;
+        Tally* t = kind == "v_line"     ? &line[module]
+                   : kind == "v_toggle" ? &toggle[module]
+                                        : nullptr;
         if (!t) continue;
         t->points[key] += p.count;
         file_of[module] = relative(file, root);
     }
     CoverageReport r;
     json modules = json::array();
-    Table tab({"module", "file", "line points", "hit", "line %", "toggle points", "hit",
-               "toggle %"},
-              "llrrrrrr");
+    Table tab(
+        {"module", "file", "line points", "hit", "line %", "toggle points", "hit", "toggle %"},
+        "llrrrrrr");
     std::string uncovered;
     for (const auto& [module, file] : file_of) {
         const Tally& l = line[module];
@@ -129,16 +131,18 @@ CoverageReport summarize_coverage(const std::filesystem::path& dat,
             uncovered += "\n";
         }
     }
-    r.text = "Verilator line and toggle coverage of the whole regression (make coverage), per "
-             "module; a point counts as hit when any instance hit it.\n\n" +
-             tab.str() + "\nLines never reached (module: line numbers in its file):\n" +
-             (uncovered.empty() ? std::string("none\n") : uncovered);
+    r.text =
+        "Verilator line and toggle coverage of the whole regression (make coverage), per "
+        "module; a point counts as hit when any instance hit it.\n\n" +
+        tab.str() + "\nLines never reached (module: line numbers in its file):\n" +
+        (uncovered.empty() ? std::string("none\n") : uncovered);
     if (!r.below.empty()) {
         r.text += "\nBelow " + fixed(min_line, 0) + " % line coverage:";
         for (const auto& m : r.below) r.text += " " + m;
         r.text += "\n";
     }
-    r.json = {{"schema", "helios-coverage/1"}, {"min_line_percent", min_line}, {"modules", modules}};
+    r.json = {
+        {"schema", "helios-coverage/1"}, {"min_line_percent", min_line}, {"modules", modules}};
     return r;
 }
 

@@ -48,8 +48,7 @@ int main(int argc, char** argv) {
     double min_line = 90.0;
     CLI::App* cov = app.add_subcommand("coverage", "per-module summary of merged coverage");
     cov->add_option("--dat", dat, "merged Verilator coverage file")->required();
-    cov->add_option("--rtl", rtl, "the rtl/ directory (only its modules are reported)")
-        ->required();
+    cov->add_option("--rtl", rtl, "the rtl/ directory (only its modules are reported)")->required();
     cov->add_option("--out", out, "coverage.txt to write")->required();
     cov->add_option("--json", json_out, "coverage.json to write")->required();
     cov->add_option("--min-line", min_line, "line coverage every module must reach (%)")
@@ -68,7 +67,8 @@ int main(int argc, char** argv) {
     }
     try {
         if (*res) {
-            hr::write_text(out, hr::collect_resources(synth_dir, manifest, families).dump(2) + "\n");
+            hr::write_text(out,
+                           hr::collect_resources(synth_dir, manifest, families).dump(2) + "\n");
             std::printf("helios_report: wrote %s\n", out.c_str());
         } else if (*render) {
             const json j = hr::read_json(in);

@@ -13,7 +13,9 @@ using nlohmann::json;
 
 namespace {
 
-std::string n(const json& v) { return grouped(v.get<long long>()); }
+std::string n(const json& v) {
+    return grouped(v.get<long long>());
+}
 
 void need(const json& j, const std::string& where, std::initializer_list<const char*> keys) {
     for (const char* k : keys)
@@ -27,9 +29,9 @@ void check_profile(const json& p) {
     if (p.value("schema", "") != "helios-profile/1")
         throw std::runtime_error("profile.json: schema is not helios-profile/1");
     for (const json& c : p.at("cores"))
-        need(c, "profile.json core", {"name", "first_in_to_first_out", "last_in_to_last_out",
-                                      "cycles_per_frame", "pixels_per_clock", "fps_at_100mhz",
-                                      "harness_mcycles_per_second"});
+        need(c, "profile.json core",
+             {"name", "first_in_to_first_out", "last_in_to_last_out", "cycles_per_frame",
+              "pixels_per_clock", "fps_at_100mhz", "harness_mcycles_per_second"});
     if (p.at("tm").at("pe_sweep").empty()) throw std::runtime_error("profile.json: no PE sweep");
     for (const json& t : p.at("tm").at("pe_sweep"))
         need(t, "profile.json tm.pe_sweep", {"p", "cycles_per_feature", "first_in_to_first_out"});
@@ -39,7 +41,8 @@ void check_profile(const json& p) {
               "features_per_frame_computed"});
     if (p.at("system").at("frames").empty())
         throw std::runtime_error("profile.json: no system frames");
-    need(p.at("thesis"), "profile.json thesis", {"fps", "features_per_frame", "cycles_per_feature"});
+    need(p.at("thesis"), "profile.json thesis",
+         {"fps", "features_per_frame", "cycles_per_feature"});
 }
 
 std::string render_profile(const json& p) {
@@ -80,7 +83,8 @@ std::string render_profile(const json& p) {
            fixed(th.at("cycles_per_feature").get<double>() / mhz, 0), "-",
            n(th.at("features_per_frame")) + " (measured, thesis 3.4)"});
     s += m.str();
-    s += "\nFeatures per frame here is the frame period (" + grouped(static_cast<long long>(period)) +
+    s += "\nFeatures per frame here is the frame period (" +
+         grouped(static_cast<long long>(period)) +
          " cycles at 30 fps and 100 MHz) over the measured cycles per feature, with both images "
          "already in SRAM. The plot: `docs/img/tm_cycles_per_feature.svg`.\n\n"
          "![cycles per feature against P](img/tm_cycles_per_feature.svg)\n";
@@ -97,8 +101,8 @@ std::string render_profile(const json& p) {
     s += c.str();
 
     s += "\n### The system top (`helios_top`, 640x480, the thesis's settings)\n\n";
-    Table y({"frame", "cycles (first pixel to last interrupt handled)", "camera cycles",
-             "features", "pairs", "us at 100 MHz", "fps at 100 MHz"},
+    Table y({"frame", "cycles (first pixel to last interrupt handled)", "camera cycles", "features",
+             "pairs", "us at 100 MHz", "fps at 100 MHz"},
             "rrrrrrr");
     for (const json& f : p.at("system").at("frames"))
         y.row({n(f.at("frame")), n(f.at("cycles")), n(f.at("camera_cycles")), n(f.at("features")),
@@ -147,8 +151,8 @@ std::string render_simspeed(const json& b) {
         const auto x = m.find(a), y = m.find(b2);
         return x == m.end() || y == m.end() ? "-" : fixed(x->second / y->second, 2) + "x";
     };
-    Table t({"model", "bare (Mcycles/s)", "harness", "bare, FST", "harness, FST",
-             "bare / harness", "Icarus (Mcycles/s)", "Verilator / Icarus"},
+    Table t({"model", "bare (Mcycles/s)", "harness", "bare, FST", "harness, FST", "bare / harness",
+             "Icarus (Mcycles/s)", "Verilator / Icarus"},
             "lrrrrrrr");
     for (const auto& [core, m] : speed)
         t.row({"`" + core + "`", cell(m, "Bare"), cell(m, "Harness"), cell(m, "BareFst"),

@@ -18,7 +18,9 @@ const json* find_core(const json& r, const std::string& name) {
     return nullptr;
 }
 
-std::string n(const json& v) { return grouped(v.get<long long>()); }
+std::string n(const json& v) {
+    return grouped(v.get<long long>());
+}
 
 std::string dsp_cell(const json& e) {
     const std::string d = n(e.at("dsps"));
@@ -90,9 +92,9 @@ std::string render_resources(const json& r) {
         for (const char* fam : {"xc7", "xc4v"}) {
             if (!hc->contains(fam)) continue;
             const json& e = hc->at(fam);
-            h.row({std::string("`harris_core` 640x480, ") +
-                       (std::string(fam) == "xc7" ? "Series 7 (LUT6, Yosys)"
-                                                  : "Virtex-4 (LUT4, Yosys)"),
+            h.row({std::string("`harris_core` 640x480, ") + (std::string(fam) == "xc7"
+                                                                 ? "Series 7 (LUT6, Yosys)"
+                                                                 : "Virtex-4 (LUT4, Yosys)"),
                    n(e.at("luts")), n(e.at("ffs")), n(e.at("bram18")), n(e.at("dsps"))});
         }
     }

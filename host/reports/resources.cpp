@@ -20,16 +20,17 @@ namespace {
 // LUTs one distributed-RAM primitive occupies (UG070 for Virtex-4, UG474 for 7 series).
 const std::map<std::string, int>& lutram_luts() {
     static const std::map<std::string, int> m = {
-        {"RAM16X1S", 1},  {"RAM16X1D", 2},  {"RAM32X1S", 2},  {"RAM32X1D", 4},
-        {"RAM64X1S", 4},  {"RAM64X1D", 8},  {"RAM16X2S", 2},  {"RAM16X4S", 4},
-        {"RAM16X8S", 8},  {"RAM32X2S", 4},  {"RAM32X4S", 8},  {"RAM32X8S", 16},
-        {"RAM128X1S", 8}, {"RAM128X1D", 16}, {"RAM32M", 4},   {"RAM64M", 4},
-        {"RAM32X1D_1", 2}, {"RAM64X1D_1", 2}, {"RAM128X1D_1", 4}, {"RAM256X1S", 4},
+        {"RAM16X1S", 1}, {"RAM16X1D", 2},   {"RAM32X1S", 2},   {"RAM32X1D", 4},    {"RAM64X1S", 4},
+        {"RAM64X1D", 8}, {"RAM16X2S", 2},   {"RAM16X4S", 4},   {"RAM16X8S", 8},    {"RAM32X2S", 4},
+        {"RAM32X4S", 8}, {"RAM32X8S", 16},  {"RAM128X1S", 8},  {"RAM128X1D", 16},  {"RAM32M", 4},
+        {"RAM64M", 4},   {"RAM32X1D_1", 2}, {"RAM64X1D_1", 2}, {"RAM128X1D_1", 4}, {"RAM256X1S", 4},
     };
     return m;
 }
 
-bool starts(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+bool starts(const std::string& s, const char* p) {
+    return s.rfind(p, 0) == 0;
+}
 
 // The module's (or, flattened, the design's) cell counts in a stat -json file.
 const json& cells_of(const json& stat, const fs::path& file) {

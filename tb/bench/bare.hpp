@@ -121,8 +121,8 @@ struct HarrisStim {
         feats += m.m_axis_feat_tvalid;
         strengths += m.m_axis_strength_tvalid;
         if (m.m_axis_feat_tvalid)
-            feat_hash = fold(feat_hash, m.m_axis_feat_tdata, m.m_axis_feat_tlast,
-                             m.m_axis_feat_tuser);
+            feat_hash =
+                fold(feat_hash, m.m_axis_feat_tdata, m.m_axis_feat_tlast, m.m_axis_feat_tuser);
         if (m.m_axis_strength_tvalid)
             str_hash = fold(str_hash, m.m_axis_strength_tdata, m.m_axis_strength_tlast,
                             m.m_axis_strength_tuser);

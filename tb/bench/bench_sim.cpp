@@ -20,13 +20,13 @@
 #include "Vrgb565_to_gray.h"
 #include "Vtm_core.h"
 #include "bare.hpp"
-#include "icarus_run.hpp"
 #include "color_path_bench.hpp"
 #include "gray_bench.hpp"
 #include "harris_bench.hpp"
 #include "helios/golden/rgb565.hpp"
 #include "helios/tb/system/rtl_device.hpp"
 #include "helios/tb/test_images.hpp"
+#include "icarus_run.hpp"
 #include "tm_bench.hpp"
 #include "verilated.h"
 #include "verilated_fst_c.h"
@@ -40,7 +40,6 @@ using namespace helios::bench;
 fs::path trace_path(const std::string& name) {
     return fs::temp_directory_path() / ("helios_bench_" + name + ".fst");
 }
-
 
 constexpr uint64_t kBareCycles = 200'000;
 
@@ -225,13 +224,27 @@ void icarus(benchmark::State& state, const std::string& core, uint64_t cycles_ru
 
 // BENCHMARK_CAPTURE takes a function name; the templates are wrapped so the macro sees one.
 namespace {
-void bare_harris(benchmark::State& s, bool t) { bare<Vharris_core, HarrisStim<Vharris_core>>(s, "harris", t); }
-void bare_gray(benchmark::State& s, bool t) { bare<Vrgb565_to_gray, GrayStim<Vrgb565_to_gray>>(s, "gray", t); }
-void bare_color(benchmark::State& s, bool t) { bare<Vcolor_path, ColorStim<Vcolor_path>>(s, "color", t); }
-void bare_top(benchmark::State& s, bool t) { bare<Vhelios_top, TopStim<Vhelios_top>>(s, "top", t); }
-void icarus_harris(benchmark::State& s) { icarus<Vharris_core, HarrisStim>(s, "harris_core", 10'000); }
-void icarus_gray(benchmark::State& s) { icarus<Vrgb565_to_gray, GrayStim>(s, "rgb565_to_gray", 100'000); }
-void icarus_color(benchmark::State& s) { icarus<Vcolor_path, ColorStim>(s, "color_path", 30'000); }
+void bare_harris(benchmark::State& s, bool t) {
+    bare<Vharris_core, HarrisStim<Vharris_core>>(s, "harris", t);
+}
+void bare_gray(benchmark::State& s, bool t) {
+    bare<Vrgb565_to_gray, GrayStim<Vrgb565_to_gray>>(s, "gray", t);
+}
+void bare_color(benchmark::State& s, bool t) {
+    bare<Vcolor_path, ColorStim<Vcolor_path>>(s, "color", t);
+}
+void bare_top(benchmark::State& s, bool t) {
+    bare<Vhelios_top, TopStim<Vhelios_top>>(s, "top", t);
+}
+void icarus_harris(benchmark::State& s) {
+    icarus<Vharris_core, HarrisStim>(s, "harris_core", 10'000);
+}
+void icarus_gray(benchmark::State& s) {
+    icarus<Vrgb565_to_gray, GrayStim>(s, "rgb565_to_gray", 100'000);
+}
+void icarus_color(benchmark::State& s) {
+    icarus<Vcolor_path, ColorStim>(s, "color_path", 30'000);
+}
 }  // namespace
 
 #define HELIOS_SPEED(fn, how, core, trace) \
@@ -241,13 +254,19 @@ HELIOS_SPEED(bare_harris, "Bare", harris_core, false);
 HELIOS_SPEED(bare_harris, "BareFst", harris_core, true);
 HELIOS_SPEED(harness_harris, "Harness", harris_core, false);
 HELIOS_SPEED(harness_harris, "HarnessFst", harris_core, true);
-BENCHMARK(icarus_harris)->Name("BM_Icarus/harris_core")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(icarus_harris)
+    ->Name("BM_Icarus/harris_core")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 HELIOS_SPEED(bare_gray, "Bare", rgb565_to_gray, false);
 HELIOS_SPEED(bare_gray, "BareFst", rgb565_to_gray, true);
 HELIOS_SPEED(harness_gray, "Harness", rgb565_to_gray, false);
 HELIOS_SPEED(harness_gray, "HarnessFst", rgb565_to_gray, true);
-BENCHMARK(icarus_gray)->Name("BM_Icarus/rgb565_to_gray")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(icarus_gray)
+    ->Name("BM_Icarus/rgb565_to_gray")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 HELIOS_SPEED(bare_color, "Bare", color_path, false);
 HELIOS_SPEED(bare_color, "BareFst", color_path, true);

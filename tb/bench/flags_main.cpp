@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The bare loop of one model built with a given set of Verilator flags (scripts/verilator-flags):
 // prints simulated cycles per second.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 
 #include "bare.hpp"
 // The model's header, V<top>.h, from the model's class name.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// One run of a tb/icarus bench under vvp and the same stimulus on the verilated model: the two lines they print must be equal.
+// One run of a tb/icarus bench under vvp and the same stimulus on the verilated model: the two
+// lines they print must be equal.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The same RTL under Icarus Verilog 11 and under Verilator gives the same results: every output beat (hashed) and every handshake count of tb/icarus's benches.
+// The same RTL under Icarus Verilog 11 and under Verilator gives the same results: every output
+// beat (hashed) and every handshake count of tb/icarus's benches.
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -34,8 +34,8 @@ inline Rgb565Frame every_color() {
 
 // A photograph from vectors/, truncated to RGB565 as a camera would deliver it.
 inline Rgb565Frame photograph(const std::string& vectors_dir, const std::string& name) {
-    cv::Mat bgr =
-        helios::tb::vectors::load_png(vectors_dir + "/" + name, helios::tb::vectors::Channels::kColor);
+    cv::Mat bgr = helios::tb::vectors::load_png(vectors_dir + "/" + name,
+                                                helios::tb::vectors::Channels::kColor);
     if (bgr.empty()) throw std::runtime_error("cannot read " + vectors_dir + "/" + name);
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);

@@ -21,7 +21,8 @@ namespace {
 
 TEST(ReportRegion, ReplacesOnlyBetweenTheMarkers) {
     const std::string page =
-        "# T\nhand above\n<!-- BEGIN GENERATED: x -->\nold\n<!-- END GENERATED: x -->\nhand below\n";
+        "# T\nhand above\n<!-- BEGIN GENERATED: x -->\nold\n<!-- END GENERATED: x -->\nhand "
+        "below\n";
     const std::string out = hr::replace_region(page, "x", "new table");
     EXPECT_EQ(out,
               "# T\nhand above\n<!-- BEGIN GENERATED: x -->\nnew table\n<!-- END GENERATED: x "
@@ -32,9 +33,8 @@ TEST(ReportRegion, ReplacesOnlyBetweenTheMarkers) {
 }
 
 TEST(ReportCells, EveryLutOccupyingCellCounts) {
-    const json cells = {{"LUT4", 100}, {"INV", 7},  {"FDRE", 50},   {"RAMB16", 2},
-                        {"DSP48", 3},  {"MUXCY", 9}, {"SRL16E", 4}, {"RAM16X1D", 5},
-                        {"IBUF", 10},  {"MUXF5", 2}};
+    const json cells = {{"LUT4", 100}, {"INV", 7},    {"FDRE", 50},    {"RAMB16", 2}, {"DSP48", 3},
+                        {"MUXCY", 9},  {"SRL16E", 4}, {"RAM16X1D", 5}, {"IBUF", 10},  {"MUXF5", 2}};
     const json r = hr::classify_cells(cells, "xc4v");
     EXPECT_EQ(r["luts"], 100 + 7 + 4 + 2 * 5);
     EXPECT_EQ(r["inv"], 7);
@@ -66,11 +66,10 @@ TEST(ReportCoverage, PerModuleAcrossInstances) {
                "\001l\002" + std::to_string(line) + "\001n\0020\001o\002" + what + "\001h\002" +
                inst + "' " + std::to_string(count) + "\n";
     };
-    const std::string dat = "# SystemC::Coverage-3\n" + point("v_line", 10, "block", "top.u0", 0) +
-                            point("v_line", 10, "block", "top.u1", 3) +
-                            point("v_line", 12, "if", "top.u0", 0) +
-                            point("v_line", 12, "if", "top.u1", 0) +
-                            point("v_toggle", 0, "q:0->1", "top.u0", 1);
+    const std::string dat =
+        "# SystemC::Coverage-3\n" + point("v_line", 10, "block", "top.u0", 0) +
+        point("v_line", 10, "block", "top.u1", 3) + point("v_line", 12, "if", "top.u0", 0) +
+        point("v_line", 12, "if", "top.u1", 0) + point("v_toggle", 0, "q:0->1", "top.u0", 1);
     std::ofstream(dir / "cov.dat") << dat;
     const hr::CoverageReport r = hr::summarize_coverage(dir / "cov.dat", dir / "rtl", 90.0);
     ASSERT_EQ(r.json["modules"].size(), 1u);
@@ -92,12 +91,13 @@ TEST(ReportResources, TablesCarryTheAnchors) {
     e["srl_inference"] = false;
     const json r = {{"schema", "helios-resources/1"},
                     {"families", {"xc4v", "xc7"}},
-                    {"cores", {{{"name", "harris_core"}, {"xc4v", e}, {"xc7", e}},
-                               {{"name", "helios_top"}, {"xc4v", e}, {"xc7", e}}}},
+                    {"cores",
+                     {{{"name", "harris_core"}, {"xc4v", e}, {"xc7", e}},
+                      {{"name", "helios_top"}, {"xc4v", e}, {"xc7", e}}}},
                     {"anchors", hr::resource_anchors()}};
     const std::string md = hr::render_resources(r);
-    for (const char* s : {"19,236", "16,784", "15,818", "50,560", "3,522", "3,254", "979",
-                          "1,463", "1.8 %"})
+    for (const char* s :
+         {"19,236", "16,784", "15,818", "50,560", "3,522", "3,254", "979", "1,463", "1.8 %"})
         EXPECT_NE(md.find(s), std::string::npos) << s;
     json bad = r;
     bad["cores"][0]["xc7"].erase("ffs");

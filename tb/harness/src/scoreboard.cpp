@@ -52,7 +52,9 @@ void Scoreboard::check(const Beat& actual, uint64_t cycle) {
     if (!ok()) return;
     const size_t index = matched_;
     // Built only on a failure: this runs on every handshake of every checked stream.
-    auto where = [cycle] { return " at cycle " + std::to_string(cycle); };
+    auto where = [cycle] {
+        return " at cycle " + std::to_string(cycle);
+    };
     if (queue_.empty()) {
         error_ = name_ + ": unexpected extra item " + std::to_string(index) + where() +
                  " (nothing more was expected): got " +

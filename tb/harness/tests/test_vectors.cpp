@@ -15,7 +15,8 @@ namespace v = helios::tb::vectors;
 namespace {
 
 bool same(const cv::Mat& a, const cv::Mat& b) {
-    return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a.reshape(1) != b.reshape(1)) == 0;
+    return a.size() == b.size() && a.type() == b.type() &&
+           cv::countNonZero(a.reshape(1) != b.reshape(1)) == 0;
 }
 
 TEST(Vectors, EveryShippedPngAsCvImreadReadsIt) {

@@ -42,7 +42,8 @@ std::vector<uint16_t> scene(const cv::Mat& bgr, int dx, int dy, cv::Size size) {
 }
 
 cv::Mat photograph() {
-    const cv::Mat m = helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
+    const cv::Mat m =
+        helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
     if (m.empty()) throw std::runtime_error("cannot read fruits_160x120.png");
     return m;
 }

@@ -71,10 +71,18 @@ public:
     Sim(const Sim&) = delete;
     Sim& operator=(const Sim&) = delete;
 
-    Model& dut() { return *model_; }
-    const Model& dut() const { return *model_; }
-    Model* operator->() { return model_.get(); }
-    VerilatedContext& context() { return *ctx_; }
+    Model& dut() {
+        return *model_;
+    }
+    const Model& dut() const {
+        return *model_;
+    }
+    Model* operator->() {
+        return model_.get();
+    }
+    VerilatedContext& context() {
+        return *ctx_;
+    }
 
     // Non-owning: the agent must outlive every later tick(). Agents are frozen (neither sampled
     // nor driven) while rst is 1, so nothing handshakes during reset.
@@ -112,7 +120,9 @@ public:
         model_->eval();
     }
 
-    uint64_t cycle() const { return cycle_; }
+    uint64_t cycle() const {
+        return cycle_;
+    }
 
     // Ticks until done() holds, at most max_cycles times. False on timeout (or if the RTL
     // executed $finish), which is how tests turn a hang into a failure.
@@ -138,8 +148,12 @@ public:
         });
     }
 
-    void close_trace() { trace_.reset(); }
-    bool tracing() const { return trace_ && trace_->is_open(); }
+    void close_trace() {
+        trace_.reset();
+    }
+    bool tracing() const {
+        return trace_ && trace_->is_open();
+    }
 
 private:
     static int verilator_seed(uint64_t seed) {

@@ -18,7 +18,9 @@
 namespace helios::tb::images {
 
 // A grayscale file from vectors/ (vectors/README.md says where each comes from).
-inline cv::Mat load_vector(const std::string& name) { return vectors::load(name); }
+inline cv::Mat load_vector(const std::string& name) {
+    return vectors::load(name);
+}
 
 inline cv::Mat checkerboard(int w, int h, int cell, uint8_t dark = 0, uint8_t light = 255) {
     cv::Mat m(h, w, CV_8UC1);
