@@ -128,7 +128,8 @@ json collect_resources(const fs::path& synth_dir, const fs::path& manifest,
             // Multipliers still $mul when DSP mapping starts; constant products are adders by
             // then.
             const fs::path mul_file = base.string() + ".mul.json";
-            const json& pre = cells_of(read_json(mul_file), mul_file);
+            const json pre_stat = read_json(mul_file);
+            const json& pre = cells_of(pre_stat, mul_file);
             const int muls = pre.contains("$mul") ? pre.at("$mul").get<int>() : 0;
             e["multipliers"] = muls;
             e["multipliers_in_dsp"] = muls == 0 ? json(nullptr) : json(r.at("dsps").get<int>() > 0);

@@ -104,4 +104,33 @@ TEST(ReportResources, TablesCarryTheAnchors) {
     EXPECT_ANY_THROW(hr::check_resources(bad));
 }
 
+// Yosys's files for one core on disk: the multipliers come from the file written before DSP
+// mapping, the path length from ltp, the SRL flag from the log.
+TEST(ReportResources, CollectsFromYosysFiles) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "helios_test_reports_synth";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "xc4v");
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir / "xc4v" / name) << text;
+    };
+    write("core.json",
+          R"({"design": {"num_cells_by_type": {"LUT4": 10, "INV": 2, "FDRE": 5, "DSP48": 3}}})");
+    write("core.mul.json", R"({"design": {"num_cells_by_type": {"$mul": 3, "$add": 4}}})");
+    write("core.ltp", "Longest topological path in core (length=17):\n");
+    write("core.log", "Warning: Shift register inference not yet supported for family xc4v.\n");
+    std::ofstream(dir / "manifest.txt") << "families|xc4v\ncore|core|P=2\n";
+    const json r = hr::collect_resources(dir, dir / "manifest.txt");
+    const json& e = r.at("cores").at(0).at("xc4v");
+    EXPECT_EQ(e.at("luts"), 12);
+    EXPECT_EQ(e.at("ffs"), 5);
+    EXPECT_EQ(e.at("dsps"), 3);
+    EXPECT_EQ(e.at("multipliers"), 3);
+    EXPECT_EQ(e.at("multipliers_in_dsp"), true);
+    EXPECT_EQ(e.at("path_cells"), 17);
+    EXPECT_EQ(e.at("srl_inference"), false);
+    EXPECT_EQ(r.at("cores").at(0).at("display"), "core (P=2)");
+    std::filesystem::remove_all(dir);
+}
+
 }  // namespace
