@@ -3,6 +3,7 @@
 // same model through the harness, each with and without FST tracing, and Icarus Verilog on the
 // bare loop's stimulus (docs/performance.md, make profile).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -203,16 +204,27 @@ void icarus(benchmark::State& state, const std::string& core, uint64_t cycles_ru
     const std::string vvp = std::string(HELIOS_ICARUS_DIR) + "/" + core + "_tb.vvp";
     uint64_t cycles = 0;
     std::string line;
+    // vvp's own CPU time (user + system of the finished child), not this process's: the
+    // Verilator rates are CPU-time rates too, so the ratio holds on a loaded machine.
+    const auto child_cpu = [] {
+        rusage u{};
+        getrusage(RUSAGE_CHILDREN, &u);
+        return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+               1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    };
+    double cpu = 0;
     for (auto _ : state) {
+        const double c0 = child_cpu();
         try {
             line = icarus_line(vvp, cycles_run);
         } catch (const std::exception& e) {
             state.SkipWithError(e.what());
             return;
         }
+        cpu += child_cpu() - c0;
         cycles += cycles_run + 4;
     }
-    rate(state, cycles);
+    state.counters["cycles_per_second"] = static_cast<double>(cycles) / cpu;
     // The same counts and output hashes from Verilator (test_icarus asserts this in ctest).
     const std::string expect = verilator_line<M, Stim>(cycles_run);
     if (line != expect)
