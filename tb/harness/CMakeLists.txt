@@ -10,7 +10,7 @@ target_include_directories(helios_tb_seed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 find_package(PNG REQUIRED)
 add_library(helios_vectors STATIC src/vectors.cpp)
 target_include_directories(helios_vectors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(helios_vectors PUBLIC helios_data opencv_core PRIVATE PNG::PNG)
+target_link_libraries(helios_vectors PUBLIC helios_data opencv_core PRIVATE opencv_imgproc PNG::PNG)
 
 # The co-simulation harness every core's tests use: Sim, AXI4-Stream agents and monitors, the
 # Bench base, the scoreboard, traces, cycle accounting and the shared test images. It links only
@@ -40,5 +40,6 @@ gtest_discover_tests(test_harness NO_PRETTY_VALUES PROPERTIES LABELS harness)
 
 # The vectors' reader against cv::imread: the one test executable here that links imgcodecs.
 add_executable(test_vectors tests/test_vectors.cpp)
-target_link_libraries(test_vectors PRIVATE helios_vectors opencv_imgcodecs GTest::gtest_main)
+target_link_libraries(test_vectors PRIVATE helios_vectors opencv_imgcodecs opencv_imgproc
+    GTest::gtest_main)
 gtest_discover_tests(test_vectors PROPERTIES LABELS harness)

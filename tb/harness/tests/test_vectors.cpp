@@ -7,6 +7,7 @@
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "helios/tb/vectors.hpp"
 
@@ -30,8 +31,11 @@ TEST(Vectors, EveryShippedPngAsCvImreadReadsIt) {
         if (cv::imread(e.path().string(), cv::IMREAD_UNCHANGED).channels() == 1)
             EXPECT_TRUE(same(v::load(name), cv::imread(e.path().string(), cv::IMREAD_GRAYSCALE)))
                 << name;
-        else
-            EXPECT_THROW(v::load(name), std::runtime_error) << name;
+        else {
+            cv::Mat gray;
+            cv::cvtColor(color, gray, cv::COLOR_BGR2GRAY);
+            EXPECT_TRUE(same(v::load(name), gray)) << name;
+        }
     }
     EXPECT_GE(files, 5);
     EXPECT_THROW(v::load("no_such_vector.png"), std::runtime_error);

@@ -139,7 +139,7 @@ TEST(SystemRegisters, ReadOnlyIgnoresWritesAndUnmappedIsSlverr) {
         EXPECT_EQ(b.rd(r.offset), before);
     }
     // Holes in the map, the colors the build does not have, the end of the window.
-    for (uint32_t a : {0x028u, 0x02Cu, 0x03Cu, 0x048u, 0x070u, 0x08Cu, 0x0A0u, 0x0FCu, 0x114u,
+    for (uint32_t a : {0x028u, 0x02Cu, 0x03Cu, 0x048u, 0x074u, 0x08Cu, 0x0A0u, 0x0FCu, 0x114u,
                        0x148u, 0x1ACu, 0x800u, 0xFFCu}) {
         SCOPED_TRACE(helios::tb::hex(a));
         EXPECT_EQ(b.read(a).resp, kAxiSlverr);

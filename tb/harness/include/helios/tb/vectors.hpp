@@ -13,8 +13,8 @@ enum class Channels { kGray, kColor };
 
 // vectors/<name> as cv::imread would return it: kGray for an 8-bit grayscale file (CV_8UC1),
 // kColor for an 8-bit RGB or grayscale file (CV_8UC3 in OpenCV's BGR order, gray replicated).
-// Throws std::runtime_error naming the file if it cannot be read, or for a colour file read as
-// gray (libpng's colour-to-gray formula is not OpenCV's).
+// A colour file read as kGray is converted by cv::cvtColor(COLOR_BGR2GRAY). Throws
+// std::runtime_error naming the file if it cannot be read or has an alpha channel.
 cv::Mat load(const std::string& name, Channels channels = Channels::kGray);
 
 // The same for any PNG file by path.
