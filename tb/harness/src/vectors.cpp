@@ -23,8 +23,7 @@ cv::Mat load_png(const std::string& path, Channels channels) {
     const bool alpha = (img.format & PNG_FORMAT_FLAG_ALPHA) != 0;
     // A colour file read as gray goes through cv::cvtColor (libpng's own colour-to-gray formula
     // is not OpenCV's); gray read as colour is the gray replicated, as cv::imread does it.
-    if (alpha)
-        throw std::runtime_error("test vector " + path + " is not 8-bit RGB or grayscale");
+    if (alpha) throw std::runtime_error("test vector " + path + " is not 8-bit RGB or grayscale");
     img.format = color ? PNG_FORMAT_BGR : PNG_FORMAT_GRAY;
     cv::Mat m(static_cast<int>(img.height), static_cast<int>(img.width), color ? CV_8UC3 : CV_8UC1);
     if (!png_image_finish_read(&img, nullptr, m.data, static_cast<png_int_32>(m.step[0]), nullptr))
