@@ -15,6 +15,9 @@
 #include "helios/tb/trace.hpp"
 #include "verilated.h"
 #include "verilated_fst_c.h"
+#ifdef HELIOS_COVERAGE
+#include "verilated_cov.h"
+#endif
 
 namespace helios::tb {
 
@@ -28,6 +31,12 @@ concept ClockedModel = requires(M m, VerilatedFstC* fst) {
     m.final();
     m.trace(fst, 99);
 };
+
+#ifdef HELIOS_COVERAGE
+// A coverage build (HELIOS_COVERAGE=ON) writes each model's counts to a file of its own in
+// $HELIOS_COVERAGE_DIR (default: the working directory), merged by scripts/coverage.
+void write_coverage(VerilatedContext& ctx);
+#endif
 
 template <ClockedModel Model>
 class Sim {
@@ -54,15 +63,26 @@ public:
         // Close first: an ASSERT_* that returns early must still leave a complete FST file.
         close_trace();
         model_->final();
+#ifdef HELIOS_COVERAGE
+        write_coverage(*ctx_);
+#endif
     }
 
     Sim(const Sim&) = delete;
     Sim& operator=(const Sim&) = delete;
 
-    Model& dut() { return *model_; }
-    const Model& dut() const { return *model_; }
-    Model* operator->() { return model_.get(); }
-    VerilatedContext& context() { return *ctx_; }
+    Model& dut() {
+        return *model_;
+    }
+    const Model& dut() const {
+        return *model_;
+    }
+    Model* operator->() {
+        return model_.get();
+    }
+    VerilatedContext& context() {
+        return *ctx_;
+    }
 
     // Non-owning: the agent must outlive every later tick(). Agents are frozen (neither sampled
     // nor driven) while rst is 1, so nothing handshakes during reset.
@@ -100,7 +120,9 @@ public:
         model_->eval();
     }
 
-    uint64_t cycle() const { return cycle_; }
+    uint64_t cycle() const {
+        return cycle_;
+    }
 
     // Ticks until done() holds, at most max_cycles times. False on timeout (or if the RTL
     // executed $finish), which is how tests turn a hang into a failure.
@@ -126,8 +148,12 @@ public:
         });
     }
 
-    void close_trace() { trace_.reset(); }
-    bool tracing() const { return trace_ && trace_->is_open(); }
+    void close_trace() {
+        trace_.reset();
+    }
+    bool tracing() const {
+        return trace_ && trace_->is_open();
+    }
 
 private:
     static int verilator_seed(uint64_t seed) {
