@@ -94,7 +94,8 @@ std::vector<Section> sections() {
         {"Inside tm_core: the dispatcher's SRAM read tag",
          {word("TM_TAG", tm::kTagBits), field<tm::TagWord>("TM_TAG_WORD"),
           field<tm::TagRow>("TM_TAG_ROW"), field<tm::TagTmpl>("TM_TAG_TMPL"),
-          field<tm::TagPe>("TM_TAG_PE"), field<tm::TagLast>("TM_TAG_LAST")}},
+          field<tm::TagPe>("TM_TAG_PE"), field<tm::TagLast>("TM_TAG_LAST"),
+          field<tm::TagOff>("TM_TAG_OFF")}},
         {"Camera pixel RGB565 {R, G, B}; rgb565_to_hsv output {V, S, H} (docs/color.md)",
          {word("RGB565", color::kRgb565Bits), field<color::Rgb565B>("RGB565_B"),
           field<color::Rgb565G>("RGB565_G"), field<color::Rgb565R>("RGB565_R"),
@@ -185,6 +186,7 @@ std::string regs_vh() {
     os << "localparam integer REG_COLOR_BASE = " << hr::kColorBase << ";\n";
     os << "localparam integer REG_COLOR_STRIDE = " << hr::kColorStride << ";\n";
     os << "localparam integer REG_MAX_COLORS = " << hr::kMaxColors << ";\n";
+    os << "localparam integer REG_IRQ_CAUSES = " << hr::kIrqCauses << ";\n";
     os << "localparam integer REG_MODE_HOVER = " << hr::kModeHover << ";\n";
     os << "localparam integer REG_MODE_TARGET = " << hr::kModeTarget << ";\n";
     os << "localparam integer REG_MODE_BOTH = " << hr::kModeBoth << ";\n";
@@ -215,6 +217,9 @@ std::string regs_vh() {
     os << "localparam integer SRAM_PAIR_BANK_WORDS = " << hs::kPairBankWords << ";\n";
     os << "localparam integer SRAM_PAIR_WORDS = " << hs::kPairWords << ";\n";
     os << "localparam integer SRAM_PAIRS_PER_BANK = " << hs::kPairsPerBank << ";\n";
+    os << "localparam integer SRAM_MASK_BANK0 = " << hs::kMaskBank0 << ";\n";
+    os << "localparam integer SRAM_MASK_BANK_WORDS = " << hs::kMaskBankWords << ";\n";
+    os << "localparam integer SRAM_ROW_WORDS = " << hs::kRowWords << ";\n";
     return os.str();
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Synchronous FIFO with registered level, so producers can derive a registered "has room" from it.
 `default_nettype none
+`include "helios_check.vh"
 
 module sync_fifo #(
   parameter integer DATA_W  = 8,  // bits per entry
@@ -21,10 +22,10 @@ module sync_fifo #(
 
   generate
     if (DATA_W < 1) begin : gen_bad_width
-      $error("sync_fifo: DATA_W must be at least 1");
+      `HELIOS_PARAM_ERROR("sync_fifo: DATA_W must be at least 1")
     end
     if (DEPTH_LOG2 < 2 || DEPTH_LOG2 > 16) begin : gen_bad_depth
-      $error("sync_fifo: DEPTH_LOG2 must be in 2..16");
+      `HELIOS_PARAM_ERROR("sync_fifo: DEPTH_LOG2 must be in 2..16")
     end
   endgenerate
 
@@ -68,6 +69,32 @@ module sync_fifo #(
   assign empty_o   = (level_q == {(DEPTH_LOG2+1){1'b0}});
   assign full_o    = (level_q == DEPTH[DEPTH_LOG2:0]);
   assign level_o   = level_q;
+
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md): the level never passes DEPTH nor wraps below
+  // zero, it moves by the accepted pushes and pops only, and the pointers agree with it. The
+  // input side needs no assumption: a push when full and a pop when empty are ignored.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk) f_past_valid <= 1'b1;
+  initial assume (rst);
+
+  wire [DEPTH_LOG2-1:0] f_used = wr_ptr_q - rd_ptr_q;
+
+  always @(*) begin
+    if (f_past_valid) begin
+      assert (level_q <= DEPTH[DEPTH_LOG2:0]);
+      assert (f_used == level_q[DEPTH_LOG2-1:0]);
+    end
+  end
+
+  always @(posedge clk) begin
+    if (f_past_valid && !$past(rst)) begin
+      if ($past(full_o) && !$past(do_rd)) assert (level_q == DEPTH[DEPTH_LOG2:0]);
+      if ($past(empty_o) && !$past(do_wr)) assert (level_q == {(DEPTH_LOG2+1){1'b0}});
+      assert (level_q == $past(level_q) + $past(do_wr) - $past(do_rd));
+    end
+  end
+`endif
 
 endmodule
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The system top's register block: AXI4-Lite in, settings and pulses out, status and FIFOs read back.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/registers.md (generated, like helios_regs.vh, from formats/include/helios/formats/
 // registers.hpp) is the specification. Settings are plain registers; the cores sample them
@@ -10,7 +11,7 @@
 module helios_regs #(
   parameter integer MAX_W    = 640, // build maxima and sizes, read back in BUILD and MAX_SIZE
   parameter integer MAX_H    = 480,
-  parameter integer P        = 4,
+  parameter integer P        = 3,
   parameter integer COLORS   = 2,   // color boxes that exist (1..8); the others are unmapped
   parameter integer PQ_N     = 20,
   parameter integer SRAM_LAT = 3,
@@ -44,6 +45,7 @@ module helios_regs #(
   output wire                tm_en_o,
   output wire                pq_en_o,
   output wire                color_en_o,
+  output wire                mask_en_o,
   output wire [1:0]          mode_o,
   output wire                soft_reset_o,     // one-cycle pulse
   output wire [10:0]         width_o,
@@ -62,7 +64,7 @@ module helios_regs #(
   output wire [8*COLORS-1:0] s_hi_o,
   output wire [8*COLORS-1:0] v_lo_o,
   output wire [8*COLORS-1:0] v_hi_o,
-  output wire [4:0]          err_clear_o,      // pulses: {cam, pq, streak, tm, harris}
+  output wire [5:0]          err_clear_o,      // pulses: {cam, top, pq, streak, tm, harris}; ERR_TOP is cleared here
   output wire [15:0]         uart_div_o,
   output wire                cam_source_o,     // CAM_CONTROL: REG_SOURCE_*
   output wire [1:0]          cam_pattern_o,
@@ -72,7 +74,7 @@ module helios_regs #(
   output wire                irq_o,
 
   // Events and status.
-  input  wire [5:0]          irq_set_i,        // IRQ_STATUS bits, one-cycle pulses
+  input  wire [REG_IRQ_CAUSES-1:0] irq_set_i,        // IRQ_STATUS bits, one-cycle pulses
   input  wire                cam_active_i,
   input  wire                uart_busy_i,
   input  wire [18:0]         harris_features_i,
@@ -81,6 +83,7 @@ module helios_regs #(
   input  wire [19:0]         pairs_addr_i,
   input  wire [18:0]         pairs_lost_i,
   input  wire [31:0]         pairs_frame_i,
+  input  wire [19:0]         mask_addr_i,
   input  wire [4:0]          err_harris_i,
   input  wire [5:0]          err_tm_i,
   input  wire [4:0]          err_streak_i,
@@ -94,6 +97,9 @@ module helios_regs #(
   input  wire [23:0]         streak_dropped_i,
   input  wire                cnt_cam_stall_i,
   input  wire                cnt_list_lost_i,
+  input  wire                cnt_mask_dropped_i,
+  input  wire [4:0]          cam_err_i,        // framing errors the last camera beat raised
+  input  wire                streak_lost_i,    // a frame's streaks dropped whole (STREAK_END full)
   input  wire [4:0]          err_cam_sensor_i, // the camera front end's status, read as it is
   input  wire                err_cam_overflow_i,
   input  wire [4:0]          err_cam_demosaic_i,
@@ -124,12 +130,14 @@ module helios_regs #(
 
   `include "helios_regs.vh"
 
+  localparam integer IRQ_W = REG_IRQ_CAUSES;
+
   generate
     if (COLORS < 1 || COLORS > REG_MAX_COLORS) begin : gen_bad_colors
-      $error("helios_regs: COLORS must be in 1..8");
+      `HELIOS_PARAM_ERROR("helios_regs: COLORS must be in 1..8")
     end
     if (MAX_W < 8 || MAX_W > 1024 || MAX_H < 8 || MAX_H > 512) begin : gen_bad_size
-      $error("helios_regs: MAX_W must be in 8..1024 and MAX_H in 8..512");
+      `HELIOS_PARAM_ERROR("helios_regs: MAX_W must be in 8..1024 and MAX_H in 8..512")
     end
     if (CAMERA < 0 || CAMERA > 1) begin : gen_bad_camera
       $error("helios_regs: CAMERA must be 0 or 1");
@@ -237,13 +245,15 @@ module helios_regs #(
                                    (32'd1 << REG_CONTROL_TM_EN_LSB) |
                                    (32'd1 << REG_CONTROL_PQ_EN_LSB) |
                                    (32'd1 << REG_CONTROL_COLOR_EN_LSB) |
+                                   (32'd1 << REG_CONTROL_MASK_EN_LSB) |
                                    (32'd3 << REG_CONTROL_MODE_LSB);
   localparam [31:0] CONTROL_RST  = ({31'd0, REG_CONTROL_HARRIS_EN_RST} << REG_CONTROL_HARRIS_EN_LSB) |
                                    ({31'd0, REG_CONTROL_TM_EN_RST} << REG_CONTROL_TM_EN_LSB) |
                                    ({31'd0, REG_CONTROL_PQ_EN_RST} << REG_CONTROL_PQ_EN_LSB) |
                                    ({31'd0, REG_CONTROL_COLOR_EN_RST} << REG_CONTROL_COLOR_EN_LSB) |
+                                   ({31'd0, REG_CONTROL_MASK_EN_RST} << REG_CONTROL_MASK_EN_LSB) |
                                    ({30'd0, REG_CONTROL_MODE_RST} << REG_CONTROL_MODE_LSB);
-  localparam [31:0] IRQ_MASK     = 32'h3F;
+  localparam [31:0] IRQ_MASK     = (32'd1 << IRQ_W) - 32'd1;
   localparam [31:0] CAM_CTL_MASK = (32'd1 << REG_CAM_CONTROL_SOURCE_LSB) |
                                    (32'd3 << REG_CAM_CONTROL_PATTERN_LSB);
   localparam [31:0] CAM_CTL_RST  = ({31'd0, REG_CAM_CONTROL_SOURCE_RST} << REG_CAM_CONTROL_SOURCE_LSB) |
@@ -355,7 +365,7 @@ module helios_regs #(
 
   // ---- Pulses: soft reset, error clears, counter clear, UART pushes ---------------------------
   reg       soft_reset_q;
-  reg [4:0] err_clear_q;
+  reg [5:0] err_clear_q;
   reg       cnt_clear_q;
   reg       uart_push_q;
   reg [7:0] uart_data_q;
@@ -366,12 +376,12 @@ module helios_regs #(
   always @(posedge clk) begin
     if (rst) begin
       soft_reset_q <= 1'b0;
-      err_clear_q  <= 5'd0;
+      err_clear_q  <= 6'd0;
       cnt_clear_q  <= 1'b0;
       uart_push_q  <= 1'b0;
     end else begin
       soft_reset_q <= wr_control && strb3 && wr_data[REG_CONTROL_SOFT_RESET_LSB];
-      err_clear_q  <= (wr && strb0 && (wr_addr == REG_ERR_CLEAR[11:0])) ? wr_data[4:0] : 5'd0;
+      err_clear_q  <= (wr && strb0 && (wr_addr == REG_ERR_CLEAR[11:0])) ? wr_data[5:0] : 6'd0;
       cnt_clear_q  <= wr && strb0 && (wr_addr == REG_CNT_CLEAR[11:0]) &&
                       wr_data[REG_CNT_CLEAR_ALL_LSB];
       uart_push_q  <= wr && strb0 && (wr_addr == REG_UART_TX[11:0]);
@@ -382,25 +392,38 @@ module helios_regs #(
     uart_data_q <= wr_data[7:0];
   end
 
+  // ---- The top's own errors: ERR_TOP ---------------------------------------------------------
+  // Sticky, and a clear in the cycle of a new error leaves it set (docs/framing.md section 2).
+  wire       uart_lost = uart_push_q && uart_full_i;
+  wire [10:0] top_err_set = ({10'd0, streak_lost_i} << REG_ERR_TOP_STREAK_LOST_LSB) |
+                            ({10'd0, uart_lost} << REG_ERR_TOP_UART_LOST_LSB) |
+                            ({10'd0, cnt_list_lost_i} << REG_ERR_TOP_LIST_LOST_LSB) |
+                            {6'd0, cam_err_i};
+  reg  [10:0] err_top_q;
+  always @(posedge clk) begin
+    if (rst) err_top_q <= 11'd0;
+    else     err_top_q <= (err_clear_q[REG_ERR_CLEAR_TOP_LSB] ? 11'd0 : err_top_q) | top_err_set;
+  end
+
   // ---- Interrupts ---------------------------------------------------------------------------
-  reg  [5:0] irq_q, irq_d;
+  reg  [IRQ_W-1:0] irq_q, irq_d;
   // An error register that goes from clear to set raises ERROR (its bits are sticky).
-  reg  [4:0] err_seen_q;
+  reg  [5:0] err_seen_q;
   wire       err_cam  = |{err_cam_sensor_i, err_cam_overflow_i, err_cam_demosaic_i};
-  wire [4:0] err_now  = {err_cam, |err_pq_i, |err_streak_i, |err_tm_i, |err_harris_i};
+  wire [5:0] err_now  = {err_cam, |err_top_q, |err_pq_i, |err_streak_i, |err_tm_i, |err_harris_i};
   wire       err_rise = |(err_now & ~err_seen_q);
 
   always @(*) begin
     irq_d = irq_q;
-    if (wr && (wr_addr == REG_IRQ_STATUS[11:0]) && strb0) irq_d = irq_q & ~wr_data[5:0];
+    if (wr && (wr_addr == REG_IRQ_STATUS[11:0]) && strb0) irq_d = irq_q & ~wr_data[IRQ_W-1:0];
     irq_d = irq_d | irq_set_i;
     irq_d[REG_IRQ_STATUS_ERROR_LSB] = irq_d[REG_IRQ_STATUS_ERROR_LSB] | err_rise;
   end
 
   always @(posedge clk) begin
     if (rst) begin
-      irq_q      <= 6'd0;
-      err_seen_q <= 5'd0;
+      irq_q      <= {IRQ_W{1'b0}};
+      err_seen_q <= 6'd0;
     end else begin
       irq_q      <= irq_d;
       err_seen_q <= err_now;
@@ -409,7 +432,8 @@ module helios_regs #(
 
   // ---- Counters -----------------------------------------------------------------------------
   reg [31:0] cnt_frames_q, cnt_features_q, cnt_pairs_q, cnt_tm_dropped_q, cnt_streaks_q;
-  reg [31:0] cnt_cam_stall_q, cnt_list_lost_q;
+  reg [31:0] cnt_cam_stall_q, cnt_list_lost_q, cnt_cam_errors_q, cnt_uart_lost_q;
+  reg [31:0] cnt_mask_dropped_q;
 
   function [31:0] sat_add(input [31:0] a, input [31:0] b);
     reg [32:0] s;
@@ -428,6 +452,9 @@ module helios_regs #(
       cnt_streaks_q    <= 32'd0;
       cnt_cam_stall_q  <= 32'd0;
       cnt_list_lost_q  <= 32'd0;
+      cnt_mask_dropped_q <= 32'd0;
+      cnt_cam_errors_q <= 32'd0;
+      cnt_uart_lost_q  <= 32'd0;
     end else begin
       cnt_frames_q     <= sat_add(cnt_frames_q, {31'd0, cnt_frame_i});
       cnt_features_q   <= sat_add(cnt_features_q, {13'd0, cnt_features_i});
@@ -436,6 +463,9 @@ module helios_regs #(
       cnt_streaks_q    <= sat_add(cnt_streaks_q, {31'd0, cnt_streak_i});
       cnt_cam_stall_q  <= sat_add(cnt_cam_stall_q, {31'd0, cnt_cam_stall_i});
       cnt_list_lost_q  <= sat_add(cnt_list_lost_q, {31'd0, cnt_list_lost_i});
+      cnt_mask_dropped_q <= sat_add(cnt_mask_dropped_q, {31'd0, cnt_mask_dropped_i});
+      cnt_cam_errors_q <= sat_add(cnt_cam_errors_q, {31'd0, |cam_err_i});
+      cnt_uart_lost_q  <= sat_add(cnt_uart_lost_q, {31'd0, uart_lost});
     end
   end
 
@@ -479,7 +509,7 @@ module helios_regs #(
                                         ({31'd0, cam_active_i} << REG_STATUS_CAM_ACTIVE_LSB);
         REG_FRAME_WIDTH:      rd_data = width_q;
         REG_FRAME_HEIGHT:     rd_data = height_q;
-        REG_IRQ_STATUS:       rd_data = {26'd0, irq_q};
+        REG_IRQ_STATUS:       rd_data = {{(32 - IRQ_W){1'b0}}, irq_q};
         REG_IRQ_ENABLE:       rd_data = irq_en_q;
         REG_HARRIS_THRESHOLD: rd_data = thr_q;
         REG_HARRIS_NMS:       rd_data = nms_q;
@@ -494,11 +524,13 @@ module helios_regs #(
         REG_PAIRS_ADDR:       rd_data = {12'd0, pairs_addr_i};
         REG_PAIRS_LOST:       rd_data = {13'd0, pairs_lost_i};
         REG_PAIRS_FRAME:      rd_data = pairs_frame_i;
+        REG_MASK_ADDR:        rd_data = {12'd0, mask_addr_i};
         REG_ERR_HARRIS:       rd_data = {27'd0, err_harris_i};
         REG_ERR_TM:           rd_data = {26'd0, err_tm_i};
         REG_ERR_STREAK:       rd_data = {27'd0, err_streak_i};
         REG_ERR_PQ:           rd_data = {29'd0, err_pq_i};
         REG_ERR_CLEAR:        rd_data = 32'd0;
+        REG_ERR_TOP:          rd_data = {21'd0, err_top_q};
         REG_CNT_FRAMES:       rd_data = cnt_frames_q;
         REG_CNT_FEATURES:     rd_data = cnt_features_q;
         REG_CNT_PAIRS:        rd_data = cnt_pairs_q;
@@ -509,6 +541,9 @@ module helios_regs #(
         REG_CNT_CAM_STALL:    rd_data = cnt_cam_stall_q;
         REG_CNT_CLEAR:        rd_data = 32'd0;
         REG_CNT_LIST_LOST:    rd_data = cnt_list_lost_q;
+        REG_CNT_MASK_DROPPED: rd_data = cnt_mask_dropped_q;
+        REG_CNT_CAM_ERRORS:   rd_data = cnt_cam_errors_q;
+        REG_CNT_UART_LOST:    rd_data = cnt_uart_lost_q;
         REG_LIST_DATA: begin
           rd_data  = list_data_i;
           rd_err   = (list_level_i == 8'd0);
@@ -558,12 +593,13 @@ module helios_regs #(
         REG_FRAME_HEIGHT, REG_IRQ_STATUS, REG_IRQ_ENABLE, REG_HARRIS_THRESHOLD, REG_HARRIS_NMS,
         REG_HARRIS_FEATURES, REG_PQ_MIN_DIST, REG_TM_SEARCH_DX, REG_TM_SEARCH_DY,
         REG_PAIRS_COUNT, REG_PAIRS_DROPPED, REG_PAIRS_ADDR, REG_PAIRS_LOST, REG_PAIRS_FRAME,
-        REG_TM_PRED_A, REG_TM_PRED_B,
+        REG_TM_PRED_A, REG_TM_PRED_B, REG_MASK_ADDR,
         REG_ERR_HARRIS,
-        REG_ERR_TM, REG_ERR_STREAK, REG_ERR_PQ, REG_ERR_CLEAR, REG_CNT_FRAMES,
+        REG_ERR_TM, REG_ERR_STREAK, REG_ERR_PQ, REG_ERR_CLEAR, REG_ERR_TOP, REG_CNT_FRAMES,
         REG_CNT_FEATURES, REG_CNT_PAIRS, REG_CNT_TM_DROPPED, REG_CNT_TM_OVERFLOW,
         REG_CNT_STREAKS, REG_CNT_STREAK_DROPPED, REG_CNT_CAM_STALL, REG_CNT_CLEAR,
-        REG_CNT_LIST_LOST, REG_LIST_DATA, REG_LIST_LEVEL, REG_STREAK_DATA, REG_STREAK_END,
+        REG_CNT_LIST_LOST, REG_CNT_CAM_ERRORS, REG_CNT_UART_LOST, REG_CNT_MASK_DROPPED,
+        REG_LIST_DATA, REG_LIST_LEVEL, REG_STREAK_DATA, REG_STREAK_END,
         REG_STREAK_END_WORDS, REG_STREAK_LEVEL, REG_UART_TX, REG_UART_STATUS,
         REG_UART_DIV, REG_CAM_CONTROL, REG_CAM_GAIN_R, REG_CAM_GAIN_G, REG_CAM_GAIN_B,
         REG_ERR_CAM, REG_CAM_SIZE, REG_CAM_FRAMES, REG_CAM_BAD: wr_err = 1'b0;
@@ -590,6 +626,7 @@ module helios_regs #(
   assign tm_en_o            = control_q[REG_CONTROL_TM_EN_LSB];
   assign pq_en_o            = control_q[REG_CONTROL_PQ_EN_LSB];
   assign color_en_o         = control_q[REG_CONTROL_COLOR_EN_LSB];
+  assign mask_en_o          = control_q[REG_CONTROL_MASK_EN_LSB];
   assign mode_o             = control_q[REG_CONTROL_MODE_LSB +: 2];
   assign soft_reset_o       = soft_reset_q;
   assign width_o            = width_q[10:0];
@@ -608,15 +645,15 @@ module helios_regs #(
   assign cam_gain_r_o       = gain_r_q[11:0];
   assign cam_gain_g_o       = gain_g_q[11:0];
   assign cam_gain_b_o       = gain_b_q[11:0];
-  assign irq_o              = |(irq_q & irq_en_q[5:0]);
+  assign irq_o              = |(irq_q & irq_en_q[IRQ_W-1:0]);
   assign list_pop_o         = list_pop;
   assign streak_pop_o       = streak_pop;
   assign streak_end_pop_o   = end_pop;
   assign uart_data_o        = uart_data_q;
   assign uart_push_o        = uart_push_q;
 
-  wire unused_regs = ^{control_q[31:10], control_q[7:4], width_q[31:11], height_q[31:10],
-                       irq_en_q[31:6], thr_q[31:13], nms_q[31:1], dist_q[31:11], dx_q[31:11],
+  wire unused_regs = ^{control_q[31:10], control_q[7:5], width_q[31:11], height_q[31:10],
+                       irq_en_q[31:IRQ_W], thr_q[31:13], nms_q[31:1], dist_q[31:11], dx_q[31:11],
                        dy_q[31:10], pa_q[31:16], pb_q[31:16], div_q[31:16], cam_ctl_q[31:10],
                        cam_ctl_q[7:1], gain_r_q[31:12], gain_g_q[31:12], gain_b_q[31:12], wr_cofs[1:0], rd_cofs[1:0], wr_cofs[11:7],
                        rd_cofs[11:7]};

@@ -8,6 +8,7 @@ localparam integer REG_ADDR_W = 12;
 localparam integer REG_COLOR_BASE = 128;
 localparam integer REG_COLOR_STRIDE = 16;
 localparam integer REG_MAX_COLORS = 8;
+localparam integer REG_IRQ_CAUSES = 7;
 localparam integer REG_MODE_HOVER = 0;
 localparam integer REG_MODE_TARGET = 1;
 localparam integer REG_MODE_BOTH = 2;
@@ -27,7 +28,7 @@ localparam integer REG_VERSION_PATCH_W = 16;
 localparam [15:0] REG_VERSION_PATCH_RST = 16'd0;
 localparam integer REG_VERSION_MINOR_LSB = 16;
 localparam integer REG_VERSION_MINOR_W = 8;
-localparam [7:0] REG_VERSION_MINOR_RST = 8'd0;
+localparam [7:0] REG_VERSION_MINOR_RST = 8'd3;
 localparam integer REG_VERSION_MAJOR_LSB = 24;
 localparam integer REG_VERSION_MAJOR_W = 8;
 localparam [7:0] REG_VERSION_MAJOR_RST = 8'd1;
@@ -66,6 +67,9 @@ localparam [0:0] REG_CONTROL_PQ_EN_RST = 1'd0;
 localparam integer REG_CONTROL_COLOR_EN_LSB = 3;
 localparam integer REG_CONTROL_COLOR_EN_W = 1;
 localparam [0:0] REG_CONTROL_COLOR_EN_RST = 1'd1;
+localparam integer REG_CONTROL_MASK_EN_LSB = 4;
+localparam integer REG_CONTROL_MASK_EN_W = 1;
+localparam [0:0] REG_CONTROL_MASK_EN_RST = 1'd0;
 localparam integer REG_CONTROL_MODE_LSB = 8;
 localparam integer REG_CONTROL_MODE_W = 2;
 localparam [1:0] REG_CONTROL_MODE_RST = 2'd2;
@@ -112,6 +116,9 @@ localparam [0:0] REG_IRQ_STATUS_STREAKS_READY_RST = 1'd0;
 localparam integer REG_IRQ_STATUS_ERROR_LSB = 5;
 localparam integer REG_IRQ_STATUS_ERROR_W = 1;
 localparam [0:0] REG_IRQ_STATUS_ERROR_RST = 1'd0;
+localparam integer REG_IRQ_STATUS_MASK_READY_LSB = 6;
+localparam integer REG_IRQ_STATUS_MASK_READY_W = 1;
+localparam [0:0] REG_IRQ_STATUS_MASK_READY_RST = 1'd0;
 
 // IRQ_ENABLE (RW): irq_o is the OR of IRQ_STATUS AND IRQ_ENABLE
 localparam integer REG_IRQ_ENABLE = 'h24;
@@ -133,6 +140,9 @@ localparam [0:0] REG_IRQ_ENABLE_STREAKS_READY_RST = 1'd0;
 localparam integer REG_IRQ_ENABLE_ERROR_LSB = 5;
 localparam integer REG_IRQ_ENABLE_ERROR_W = 1;
 localparam [0:0] REG_IRQ_ENABLE_ERROR_RST = 1'd0;
+localparam integer REG_IRQ_ENABLE_MASK_READY_LSB = 6;
+localparam integer REG_IRQ_ENABLE_MASK_READY_W = 1;
+localparam [0:0] REG_IRQ_ENABLE_MASK_READY_RST = 1'd0;
 
 // HARRIS_THRESHOLD (RW): Harris threshold_i
 localparam integer REG_HARRIS_THRESHOLD = 'h30;
@@ -212,6 +222,12 @@ localparam integer REG_TM_PRED_B_B_LSB = 0;
 localparam integer REG_TM_PRED_B_B_W = 16;
 localparam [15:0] REG_TM_PRED_B_B_RST = 16'd0;
 
+// MASK_ADDR (RO): last color mask
+localparam integer REG_MASK_ADDR = 'h74;
+localparam integer REG_MASK_ADDR_ADDR_LSB = 0;
+localparam integer REG_MASK_ADDR_ADDR_W = 20;
+localparam [19:0] REG_MASK_ADDR_ADDR_RST = 20'd0;
+
 // COLOR0_H (RW): color box: hue and enable
 localparam integer REG_COLOR_H = 'h80;
 localparam integer REG_COLOR_H_H_LO_LSB = 0;
@@ -283,9 +299,27 @@ localparam [0:0] REG_ERR_CLEAR_STREAK_RST = 1'd0;
 localparam integer REG_ERR_CLEAR_PQ_LSB = 3;
 localparam integer REG_ERR_CLEAR_PQ_W = 1;
 localparam [0:0] REG_ERR_CLEAR_PQ_RST = 1'd0;
-localparam integer REG_ERR_CLEAR_CAM_LSB = 4;
+localparam integer REG_ERR_CLEAR_TOP_LSB = 4;
+localparam integer REG_ERR_CLEAR_TOP_W = 1;
+localparam [0:0] REG_ERR_CLEAR_TOP_RST = 1'd0;
+localparam integer REG_ERR_CLEAR_CAM_LSB = 5;
 localparam integer REG_ERR_CLEAR_CAM_W = 1;
 localparam [0:0] REG_ERR_CLEAR_CAM_RST = 1'd0;
+
+// ERR_TOP (RO): the top's own sticky errors: camera stream, lost lists, lost UART bytes
+localparam integer REG_ERR_TOP = 'h114;
+localparam integer REG_ERR_TOP_CAMERA_LSB = 0;
+localparam integer REG_ERR_TOP_CAMERA_W = 5;
+localparam [4:0] REG_ERR_TOP_CAMERA_RST = 5'd0;
+localparam integer REG_ERR_TOP_LIST_LOST_LSB = 8;
+localparam integer REG_ERR_TOP_LIST_LOST_W = 1;
+localparam [0:0] REG_ERR_TOP_LIST_LOST_RST = 1'd0;
+localparam integer REG_ERR_TOP_UART_LOST_LSB = 9;
+localparam integer REG_ERR_TOP_UART_LOST_W = 1;
+localparam [0:0] REG_ERR_TOP_UART_LOST_RST = 1'd0;
+localparam integer REG_ERR_TOP_STREAK_LOST_LSB = 10;
+localparam integer REG_ERR_TOP_STREAK_LOST_W = 1;
+localparam [0:0] REG_ERR_TOP_STREAK_LOST_RST = 1'd0;
 
 // CNT_FRAMES (RO): camera frames taken
 localparam integer REG_CNT_FRAMES = 'h120;
@@ -323,7 +357,7 @@ localparam integer REG_CNT_STREAKS_COUNT_LSB = 0;
 localparam integer REG_CNT_STREAKS_COUNT_W = 32;
 localparam [31:0] REG_CNT_STREAKS_COUNT_RST = 32'd0;
 
-// CNT_STREAK_DROPPED (RO): streak words lost to full FIFOs
+// CNT_STREAK_DROPPED (RO): streak words lost to full FIFOs: the color path's and STREAK_DATA's
 localparam integer REG_CNT_STREAK_DROPPED = 'h138;
 localparam integer REG_CNT_STREAK_DROPPED_COUNT_LSB = 0;
 localparam integer REG_CNT_STREAK_DROPPED_COUNT_W = 24;
@@ -346,6 +380,24 @@ localparam integer REG_CNT_LIST_LOST = 'h144;
 localparam integer REG_CNT_LIST_LOST_COUNT_LSB = 0;
 localparam integer REG_CNT_LIST_LOST_COUNT_W = 32;
 localparam [31:0] REG_CNT_LIST_LOST_COUNT_RST = 32'd0;
+
+// CNT_CAM_ERRORS (RO): camera beats that broke a framing rule (ERR_TOP.CAMERA)
+localparam integer REG_CNT_CAM_ERRORS = 'h148;
+localparam integer REG_CNT_CAM_ERRORS_COUNT_LSB = 0;
+localparam integer REG_CNT_CAM_ERRORS_COUNT_W = 32;
+localparam [31:0] REG_CNT_CAM_ERRORS_COUNT_RST = 32'd0;
+
+// CNT_UART_LOST (RO): UART_TX writes lost to a full byte queue
+localparam integer REG_CNT_UART_LOST = 'h14c;
+localparam integer REG_CNT_UART_LOST_COUNT_LSB = 0;
+localparam integer REG_CNT_UART_LOST_COUNT_W = 32;
+localparam [31:0] REG_CNT_UART_LOST_COUNT_RST = 32'd0;
+
+// CNT_MASK_DROPPED (RO): color-mask words lost
+localparam integer REG_CNT_MASK_DROPPED = 'h150;
+localparam integer REG_CNT_MASK_DROPPED_COUNT_LSB = 0;
+localparam integer REG_CNT_MASK_DROPPED_COUNT_W = 32;
+localparam [31:0] REG_CNT_MASK_DROPPED_COUNT_RST = 32'd0;
 
 // LIST_DATA (RO, pop): priority-queue lists
 localparam integer REG_LIST_DATA = 'h180;
@@ -483,3 +535,6 @@ localparam integer SRAM_PAIR_BANK0 = 524288;
 localparam integer SRAM_PAIR_BANK_WORDS = 65536;
 localparam integer SRAM_PAIR_WORDS = 6;
 localparam integer SRAM_PAIRS_PER_BANK = 10922;
+localparam integer SRAM_MASK_BANK0 = 655360;
+localparam integer SRAM_MASK_BANK_WORDS = 131072;
+localparam integer SRAM_ROW_WORDS = 256;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The whole vision system of thesis Figures 3.2 and 5.1: camera pixels in, pairs, lists, streaks and setpoint bytes out, driven over AXI4-Lite.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/system.md is the description and docs/registers.md the register map. The camera's
 // RGB565 stream feeds, at one pixel per clock and in parallel, RGB565-to-gray -> Harris ->
@@ -17,11 +18,13 @@
 module helios_top #(
   parameter integer MAX_W              = 640, // largest frame, 8..1024 x 8..480 (the pair banks
   parameter integer MAX_H              = 480, //   live above the image ring's 512 rows)
-  parameter integer P                  = 4,   // template-matcher processing elements, 1..8
+  parameter integer P                  = 3,   // template-matcher processing elements, 1..8
+  parameter integer SQ_DSP             = 1,   // of them squaring with DSP48s (docs/tm.md section 6)
+  parameter integer SQ_ROM             = 1,   // ... with block-RAM tables; the rest with LUTs
   parameter integer SRAM_LAT           = 3,   // SRAM read latency, 1..8
   parameter integer COLORS             = 2,   // color boxes of the color path, 1..8
   parameter integer PQ_N               = 20,  // priority-queue depth, 1..64
-  parameter integer FEAT_FIFO_LOG2     = 12,  // matcher feature FIFO (4096 holds a frame's)
+  parameter integer FEAT_FIFO_LOG2     = 13,  // matcher feature FIFO (8192 hold a frame's, waiting for its search image)
   parameter integer LIST_FIFO_LOG2     = 6,   // LIST_DATA words
   parameter integer STREAK_FIFO_LOG2   = 10,  // STREAK_DATA records
   parameter integer UART_FIFO_LOG2     = 5,   // UART byte queue, 2..5 (a setpoint packet is 19 bytes)
@@ -83,24 +86,24 @@ module helios_top #(
 
   generate
     if (MAX_H > 480) begin : gen_bad_height
-      $error("helios_top: MAX_H must be at most 480 (docs/system.md: SRAM map)");
+      `HELIOS_PARAM_ERROR("helios_top: MAX_H must be at most 480 (docs/system.md: SRAM map)")
     end
     if (UART_FIFO_LOG2 < 2 || UART_FIFO_LOG2 > 5) begin : gen_bad_uart
-      $error("helios_top: UART_FIFO_LOG2 must be in 2..5 (UART_STATUS.LEVEL is 6 bits)");
+      `HELIOS_PARAM_ERROR("helios_top: UART_FIFO_LOG2 must be in 2..5 (UART_STATUS.LEVEL is 6 bits)")
     end
     if (STREAK_FIFO_LOG2 < 2 || STREAK_FIFO_LOG2 > 14) begin : gen_bad_streak_fifo
-      $error("helios_top: STREAK_FIFO_LOG2 must be in 2..14 (STREAK_LEVEL.RECORDS is 16 bits)");
+      `HELIOS_PARAM_ERROR("helios_top: STREAK_FIFO_LOG2 must be in 2..14 (STREAK_LEVEL.RECORDS is 16 bits)")
     end
     if (CAMERA < 0 || CAMERA > 1) begin : gen_bad_camera
       $error("helios_top: CAMERA must be 0 or 1");
     end
     if (LIST_FIFO_LOG2 < 2 || LIST_FIFO_LOG2 > 7 || (1 << LIST_FIFO_LOG2) < PQ_N + 1) begin : gen_bad_list_fifo
-      $error("helios_top: LIST_FIFO_LOG2 must be in 2..7 and hold a whole list (PQ_N + 1 words)");
+      `HELIOS_PARAM_ERROR("helios_top: LIST_FIFO_LOG2 must be in 2..7 and hold a whole list (PQ_N + 1 words)")
     end
   endgenerate
 
   // ---- Register block -------------------------------------------------------------------------
-  wire                harris_en, tm_en, pq_en, color_en;
+  wire                harris_en, tm_en, pq_en, color_en, mask_en;
   wire [1:0]          mode;
   wire                soft_reset;
   wire [10:0]         width;
@@ -114,7 +117,7 @@ module helios_top #(
   wire [15:0]         pred_b;
   wire [COLORS-1:0]   box_en;
   wire [8*COLORS-1:0] h_lo, h_hi, s_lo, s_hi, v_lo, v_hi;
-  wire [4:0]          err_clear;
+  wire [5:0]          err_clear;
   wire                cam_source;
   wire [1:0]          cam_pattern;
   wire [11:0]         cam_gain_r, cam_gain_g, cam_gain_b;
@@ -125,7 +128,7 @@ module helios_top #(
   wire [15:0]         cam_frames, cam_bad_frames, cam_bad_lines;
   wire [15:0]         uart_div;
 
-  wire [5:0]  irq_set;
+  wire [REG_IRQ_CAUSES-1:0] irq_set;
   wire        cam_active;
   wire        uart_busy;
   wire [5:0]  uart_level;
@@ -145,6 +148,9 @@ module helios_top #(
   wire        cnt_streak;
   wire [23:0] streak_dropped;
   wire        cnt_list_lost;
+  wire [19:0] mask_addr;
+  wire        mask_done, mask_dropped;
+  wire        cnt_streak_lost;
 
   wire [31:0] list_data, streak_data, streak_end;
   wire [7:0]  list_level;
@@ -188,6 +194,7 @@ module helios_top #(
     .tm_en_o           (tm_en),
     .pq_en_o           (pq_en),
     .color_en_o        (color_en),
+    .mask_en_o         (mask_en),
     .mode_o            (mode),
     .soft_reset_o      (soft_reset),
     .width_o           (width),
@@ -223,6 +230,7 @@ module helios_top #(
     .pairs_addr_i      (pairs_addr),
     .pairs_lost_i      (pairs_lost),
     .pairs_frame_i     (pairs_frame),
+    .mask_addr_i       (mask_addr),
     .err_harris_i      (err_harris),
     .err_tm_i          (err_tm),
     .err_streak_i      (err_streak),
@@ -236,6 +244,9 @@ module helios_top #(
     .streak_dropped_i  (streak_dropped),
     .cnt_cam_stall_i   (cam_in_valid && !cam_in_ready),
     .cnt_list_lost_i   (cnt_list_lost),
+    .cnt_mask_dropped_i(mask_dropped),
+    .cam_err_i         (cam_err_beat),
+    .streak_lost_i     (cnt_streak_lost),
     .err_cam_sensor_i  (err_cam_sensor),
     .err_cam_overflow_i(err_cam_overflow),
     .err_cam_demosaic_i(err_cam_demosaic),
@@ -354,32 +365,46 @@ module helios_top #(
   assign cam_in_ready      = cam_fork_in_ready && !core_rst;
   assign s_axis_cam_tready = cam_in_ready && !use_sensor;
   wire        cam_hs = cam_in_valid && cam_in_ready;
-  reg         cam_active_q;
-  reg  [9:0]  cam_lines_q;     // lines of the current frame taken
-  reg  [9:0]  cam_height_q;    // its height, sampled with its first pixel
-  wire [9:0]  cam_height_in = (height < 10'd1) ? 10'd1 : height;
-  wire        cam_sof       = cam_hs && cam_in_user;
-  wire [9:0]  cam_lines_now = cam_sof ? 10'd0 : cam_lines_q;
-  wire [9:0]  cam_h_now     = cam_sof ? cam_height_in : cam_height_q;
-  wire        cam_eof       = cam_hs && cam_in_last && (cam_active_q || cam_sof) &&
-                              (cam_lines_now + 10'd1 == cam_h_now);
+  // The camera stream framed by the rules every core follows (docs/framing.md): the top's own
+  // frame (STATUS.CAM_ACTIVE, FRAME_DONE at the frame's W * H-th pixel, never at a tlast a
+  // broken stream may not send) and its errors. With err_clear_i held high the framer's flags
+  // are the errors of the previous beat alone; helios_regs keeps them sticky (ERR_TOP.CAMERA)
+  // and counts the beats (CNT_CAM_ERRORS). The limits are the system's: 8 x 8 (the template)
+  // to MAX_W x MAX_H.
+  wire                   cam_pixel, cam_frame_end, cam_sof;
+  wire [FRAME_ERR_W-1:0] cam_err_beat;
 
-  always @(posedge clk) begin
-    if (core_rst) begin
-      cam_active_q <= 1'b0;
-      cam_lines_q  <= 10'd0;
-      cam_height_q <= 10'd1;
-    end else begin
-      if (cam_sof) cam_height_q <= cam_height_in;
-      if (cam_hs && cam_in_last) cam_lines_q <= cam_lines_now + 10'd1;
-      else if (cam_sof) cam_lines_q <= 10'd0;
-      if (cam_eof) cam_active_q <= 1'b0;
-      else if (cam_sof) cam_active_q <= 1'b1;
-    end
-  end
+  raster_framer #(
+    .MIN_W(8),
+    .MIN_H(8),
+    .MAX_W(MAX_W),
+    .MAX_H(MAX_H)
+  ) u_cam_framer (
+    .clk        (clk),
+    .rst        (core_rst),
+    .beat_i     (cam_hs),
+    .tuser_i    (cam_in_user),
+    .tlast_i    (cam_in_last),
+    .width_i    (width),
+    .height_i   (height),
+    .err_clear_i(1'b1),
+    .in_frame_o (cam_active),
+    .next_x_o   (),
+    .next_y_o   (),
+    .start_o    (cam_sof),
+    .cut_o      (),
+    .pixel_o    (cam_pixel),
+    .x_o        (),
+    .y_o        (),
+    .x_last_o   (),
+    .y_last_o   (),
+    .eol_o      (),
+    .eof_o      (cam_frame_end),
+    .frame_err_o(cam_err_beat)
+  );
 
-  assign cam_active = cam_active_q;
-  assign cnt_frame  = cam_sof;
+  wire cam_eof = cam_pixel && cam_frame_end;
+  assign cnt_frame = cam_sof;
 
   wire [1:0]  cam_fork_valid, cam_fork_ready;
   wire [15:0] cam_fork_data;
@@ -638,11 +663,27 @@ module helios_top #(
   wire        aux_wr_valid, aux_wr_ready;
   wire [19:0] aux_wr_addr;
   wire [31:0] aux_wr_data;
+  wire        pw_wr_valid, pw_wr_ready;
+  wire [19:0] pw_wr_addr;
+  wire [31:0] pw_wr_data;
+  wire        mw_wr_valid;
+  wire [19:0] mw_wr_addr;
+  wire [31:0] mw_wr_data;
+
+  // The SRAM controller's auxiliary port serves the mask writer first: its labels never wait,
+  // so it has a small FIFO and a deadline; the pair writer holds its word until it is taken
+  // (and with it, if it must, the matcher's output).
+  assign aux_wr_valid = mw_wr_valid || pw_wr_valid;
+  assign aux_wr_addr  = mw_wr_valid ? mw_wr_addr : pw_wr_addr;
+  assign aux_wr_data  = mw_wr_valid ? mw_wr_data : pw_wr_data;
+  assign pw_wr_ready  = aux_wr_ready && !mw_wr_valid;
   wire [FRAME_ERR_W-1:0] tm_frame_err;
   wire                   tm_marker_lost;
 
   tm_core #(
     .P             (P),
+    .SQ_DSP        (SQ_DSP),
+    .SQ_ROM        (SQ_ROM),
     .SRAM_LAT      (SRAM_LAT),
     .FEAT_FIFO_LOG2(FEAT_FIFO_LOG2),
     .MAX_W         (MAX_W),
@@ -702,10 +743,10 @@ module helios_top #(
     .s_axis_tready (pair_ready),
     .s_axis_tlast  (pair_last),
     .s_axis_tuser  (pair_user),
-    .wr_valid_o    (aux_wr_valid),
-    .wr_ready_i    (aux_wr_ready),
-    .wr_addr_o     (aux_wr_addr),
-    .wr_data_o     (aux_wr_data),
+    .wr_valid_o    (pw_wr_valid),
+    .wr_ready_i    (pw_wr_ready),
+    .wr_addr_o     (pw_wr_addr),
+    .wr_data_o     (pw_wr_data),
     .done_o        (pairs_done),
     .pair_o        (pair_stored),
     .list_pairs_o  (pairs_count),
@@ -814,6 +855,9 @@ module helios_top #(
 
   wire [31:0] st_data;
   wire        st_valid, st_ready, st_last, st_user;
+  wire [COLORS-1:0] label;
+  wire              label_valid, label_last, label_user;
+  wire [OVERFLOW_COUNT_W-1:0] color_dropped;
   wire [FRAME_ERR_W-1:0] streak_frame_err;
 
   color_path #(
@@ -833,6 +877,10 @@ module helios_top #(
     .m_axis_tready(st_ready),
     .m_axis_tlast (st_last),
     .m_axis_tuser (st_user),
+    .label_o      (label),
+    .label_valid_o(label_valid),
+    .label_last_o (label_last),
+    .label_user_o (label_user),
     .color_en_i   (box_en),
     .h_lo_i       (h_lo),
     .h_hi_i       (h_hi),
@@ -845,30 +893,96 @@ module helios_top #(
     .err_clear_i  (err_clear[REG_ERR_CLEAR_STREAK_LSB]),
     .frame_err_o  (streak_frame_err),
     .overflow_o      (),
-    .overflow_count_o(streak_dropped)
+    .overflow_count_o(color_dropped)
   );
 
   assign err_streak = streak_frame_err;
+
+  // The thresholded labels into SRAM for software (CONTROL.MASK_EN, sampled with each frame's
+  // first pixel like every setting).
+  mask_writer #(
+    .COLORS(COLORS)
+  ) u_mask_writer (
+    .clk          (clk),
+    .rst          (core_rst),
+    .label_i      (label),
+    .label_valid_i(label_valid),
+    .label_last_i (label_last),
+    .label_user_i (label_user),
+    .en_i         (mask_en),
+    .height_i     (height),
+    .wr_valid_o   (mw_wr_valid),
+    .wr_ready_i   (aux_wr_ready),
+    .wr_addr_o    (mw_wr_addr),
+    .wr_data_o    (mw_wr_data),
+    .done_o       (mask_done),
+    .addr_o       (mask_addr),
+    .dropped_o    (mask_dropped)
+  );
   wire unused_streak_user = st_user;  // frames are delimited by the end words
 
   // Records into STREAK_DATA; each frame end, with the number of that frame's records waiting
-  // there, into STREAK_END. A full STREAK_DATA makes the streak finder drop (and count) records;
-  // it never holds the camera.
+  // there, into STREAK_END. The color path is never held back: software reads records only
+  // once their frame's end is announced, so a stall on a full STREAK_DATA would keep that end
+  // from ever arriving. A frame is taken only if STREAK_END has room for its end when its first
+  // word arrives (ends leave only when software reads them, so the room stays), else it is
+  // dropped whole (ERR_TOP.STREAK_LOST); a record that finds STREAK_DATA full is dropped and
+  // marks its frame's end DROPPED. Every word lost here is counted with the color path's own
+  // (CNT_STREAK_DROPPED).
   wire [STREAK_FIFO_LOG2:0] rec_fill;
   wire                      rec_full, end_full;
   wire [3:0]                end_fill;
   reg  [15:0]               frame_recs_q;
-  wire rec_push = st_valid && !st_last && !rec_full;
-  wire end_push = st_valid && st_last && !end_full;
+  reg                       st_first_q;  // the next word is a frame's first
+  reg                       st_keep_q;   // the frame in progress is taken
+  reg                       st_cut_q;    // a record of it was dropped here
+  wire st_keep  = st_first_q ? !end_full : st_keep_q;
+  wire rec_push = st_valid && !st_last && st_keep && !rec_full;
+  wire end_push = st_valid && st_last && st_keep;
+  wire st_lost  = st_valid && !rec_push && !end_push;
 
-  assign st_ready = st_last ? !end_full : !rec_full;
+  assign st_ready = 1'b1;
+
+  always @(posedge clk) begin
+    if (core_rst) begin
+      st_first_q <= 1'b1;
+      st_keep_q  <= 1'b0;
+      st_cut_q   <= 1'b0;
+    end else if (st_valid) begin
+      st_first_q <= st_last;
+      st_keep_q  <= st_keep;
+      st_cut_q   <= !st_last && ((st_first_q ? 1'b0 : st_cut_q) || (st_keep && rec_full));
+    end
+  end
 
   always @(posedge clk) begin
     if (core_rst || end_push) frame_recs_q <= 16'd0;
     else if (rec_push) frame_recs_q <= frame_recs_q + 16'd1;
   end
 
-  assign cnt_streak = rec_push;
+  assign cnt_streak       = rec_push;
+  assign cnt_streak_lost  = st_valid && st_first_q && !st_keep;
+
+  // The losses here, counted as the color path counts its own; the register shows the sum.
+  wire [OVERFLOW_COUNT_W-1:0] top_streak_dropped;
+
+  overflow_counter #(
+    .LOST_W(1)
+  ) u_streak_lost (
+    .clk       (clk),
+    .rst       (core_rst),
+    .lost_i    (st_lost),
+    .clear_i   (err_clear[REG_ERR_CLEAR_STREAK_LSB]),
+    .overflow_o(),
+    .count_o   (top_streak_dropped)
+  );
+
+  wire [OVERFLOW_COUNT_W:0] dropped_sum = {1'b0, color_dropped} + {1'b0, top_streak_dropped};
+  assign streak_dropped = dropped_sum[OVERFLOW_COUNT_W] ? {OVERFLOW_COUNT_W{1'b1}}
+                                                        : dropped_sum[OVERFLOW_COUNT_W-1:0];
+
+  // The end word, DROPPED also when a record of the frame was lost here.
+  wire [31:0] end_word = st_data | ({31'd0, st_cut_q} << STREAK_END_DROPPED_LSB);
 
   sync_fifo #(
     .DATA_W    (32),
@@ -892,7 +1006,7 @@ module helios_top #(
     .clk      (clk),
     .rst      (core_rst),
     .wr_en_i  (end_push),
-    .wr_data_i({frame_recs_q, st_data}),
+    .wr_data_i({frame_recs_q, end_word}),
     .rd_en_i  (streak_end_pop),
     .rd_data_o({streak_end_words, streak_end}),
     .empty_o  (),
@@ -934,6 +1048,7 @@ module helios_top #(
   assign irq_set[REG_IRQ_STATUS_LIST_READY_LSB]    = list_ready;
   assign irq_set[REG_IRQ_STATUS_STREAKS_READY_LSB] = streaks_ready;
   assign irq_set[REG_IRQ_STATUS_ERROR_LSB]         = 1'b0;  // helios_regs raises ERROR itself
+  assign irq_set[REG_IRQ_STATUS_MASK_READY_LSB]    = mask_done;
 
 
 

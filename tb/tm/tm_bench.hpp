@@ -3,7 +3,9 @@
 // and its golden predictions.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -76,6 +78,65 @@ private:
     size_t released_ = 0;
 };
 
+// The camera's timing (docs/tm.md section 6): an MT9V022 sends a line's pixels on consecutive
+// pixel clocks, then waits its horizontal blanking (register R0x05, 94 clocks by default); its
+// vertical blanking (R0x06) sets the frame rate. One pixel clock is one core clock here, the
+// worst case for the SRAM port: the image's writes come four times as dense as at the board's
+// 26.6 MHz pixel clock.
+struct CameraTiming {
+    uint64_t h_blank = 94;              // clocks between a line's last pixel and the next line
+    uint64_t frame_period = 3'333'333;  // first pixel to first pixel: 30 fps at 100 MHz
+};
+
+// Puts each pixel of its frames on the pixel input at the cycle the camera sends it. A camera
+// cannot wait: a pixel the core has not taken one clock after it was offered is an error.
+class CameraFeeder : public Agent {
+public:
+    explicit CameraFeeder(Input<CData>& pix) : pix_(pix) {}
+
+    // The frame's first pixel goes out at cycle `start`, line y at start + y * (W + h_blank).
+    void add(const cv::Mat& gray8, uint64_t start, const CameraTiming& t) {
+        frames_.push_back({std::vector<uint8_t>(gray8.begin<uint8_t>(), gray8.end<uint8_t>()),
+                           static_cast<uint64_t>(gray8.cols), start, t.h_blank, 0});
+    }
+    bool idle() const { return frames_.empty(); }
+    const std::string& error() const { return error_; }
+
+    void sample(uint64_t) override {}
+    void drive(uint64_t cycle) override {
+        // The source runs first: it offers the pixel pushed in the last drive at this edge, so
+        // only that one may still be queued; one clock later the queue must be empty.
+        const size_t offered = (pushed_ && last_push_ + 1 == cycle) ? 1 : 0;
+        if (pushed_ && cycle <= last_push_ + 2 && pix_.source().queued() > offered &&
+            error_.empty())
+            error_ = "camera: a pixel before cycle " + std::to_string(cycle) + " was not taken";
+        while (!frames_.empty() && frames_.front().next == frames_.front().pixels.size())
+            frames_.pop_front();
+        if (frames_.empty()) return;
+        Frame& f = frames_.front();
+        const uint64_t x = f.next % f.width, y = f.next / f.width;
+        if (cycle != f.start + y * (f.width + f.h_blank) + x) return;
+        if (f.next == 0 && pix_.source().queued() > offered && error_.empty())
+            error_ = "camera: frame at cycle " + std::to_string(cycle) + " behind other pixels";
+        pix_.push({f.pixels[f.next], x + 1 == f.width, f.next == 0});
+        last_push_ = cycle;
+        pushed_ = true;
+        ++f.next;
+    }
+
+private:
+    struct Frame {
+        std::vector<uint8_t> pixels;
+        uint64_t width, start, h_blank;
+        size_t next;
+    };
+    Input<CData>& pix_;
+    std::deque<Frame> frames_;
+    uint64_t last_push_ = 0;
+    bool pushed_ = false;
+    std::string error_;
+};
+
 // tm_core's two inputs, its pair stream, its SRAM and the image sizes; the rest is the base.
 template <class Model>
 class TmBench : public Bench<Model> {
@@ -90,6 +151,7 @@ public:
                                   stall)),
           sram_(this->dut(), sram_latency, size_t{1} << 20, x_seed),
           feeder_(pix_.source(), feat_, rel, marker_cycles_),
+          camera_(pix_),
           sizes_(this->template add_frame_settings<cv::Size>(pix_, [this](const cv::Size& s) {
               this->dut().width_i = static_cast<SData>(s.width);
               this->dut().height_i = static_cast<SData>(s.height);
@@ -112,14 +174,18 @@ public:
         };
         this->add_agent(sram_);
         this->add_agent(feeder_);
+        this->add_agent(camera_);
         this->add_check([this] { return sram_.error(); });
+        this->add_check([this] { return camera_.error(); });
         this->add_pending([this] { return !feeder_.idle(); });
+        this->add_pending([this] { return !camera_.idle(); });
         this->start();
     }
 
     SramModel<Model>& sram() { return sram_; }
     Scoreboard& scoreboard() { return pairs_.scoreboard(); }
     const AxisMonitor<QData>& pair_monitor() const { return pairs_.monitor(); }
+    AxisSink<QData>& pair_sink() { return pairs_.sink(); }
     const AxisSource<CData>& pixels() const { return pix_.source(); }
     const AxisSource<IData>& features() const { return feat_.source(); }
     // Handshake cycle of the first beat of every record, and of every marker.
@@ -137,6 +203,12 @@ public:
         this->dut().pred_b_i = static_cast<SData>(c.pred_b & 0xFFFF);
     }
 
+    // An image sent as the camera sends it, its first pixel at cycle `start`; the pixels
+    // already queued must be gone by then.
+    void push_camera_image(const cv::Mat& gray8, uint64_t start, const CameraTiming& t = {}) {
+        camera_.add(gray8, start, t);
+        sizes_.add(gray8.size());
+    }
     void push_image(const cv::Mat& gray8) {
         pix_.push_frame(std::vector<uint64_t>(gray8.begin<uint8_t>(), gray8.end<uint8_t>()),
                         gray8.cols, gray8.rows);
@@ -148,19 +220,36 @@ public:
     void push_features(const std::vector<Beat>& beats) { feeder_.add(beats); }
     void push_features(const std::vector<golden::TmFeature>& f) { push_features(feature_beats(f)); }
 
-    void expect(const golden::TmFrame& g) {
+    void expect(const golden::TmFrame& g) { expect_masked(g, {~uint64_t{0}, ~uint64_t{0}}); }
+
+    // A frame matched from or into an image a broken stream garbled: which features are matched
+    // and where their windows are depends on the positions and sizes only, so the feature
+    // position, the valid-neighbour bits, the zero padding and the marker must still be right;
+    // the match and its SSDs come from pixels no model has.
+    void expect_geometry_only(const golden::TmFrame& g) {
+        namespace ft = formats::tm;
+        const auto all = [](auto f) {
+            return decltype(f)::put(decltype(f)::max());
+        };
+        const uint64_t beat0 = all(ft::PairX{}) | all(ft::PairY{}) | all(ft::PairNbrValid{});
+        const uint64_t padding = ~(all(ft::PairNbrLo{}) | all(ft::PairNbrHi{}));
+        expect_masked(g, {beat0, padding});
+    }
+
+private:
+    // masks[0] for a record's first beat, masks[1] for its two neighbour beats.
+    void expect_masked(const golden::TmFrame& g, std::array<uint64_t, 2> masks) {
         bool first = true;
         for (const auto& p : g.pairs) {
             const auto w = formats::tm::pack(p);
             for (int k = 0; k < 3; ++k)
-                pairs_.expect(
-                    {w[k], false, first && k == 0, static_cast<int>(p.x), static_cast<int>(p.y)});
+                pairs_.expect({w[k], false, first && k == 0, static_cast<int>(p.x),
+                               static_cast<int>(p.y), masks[k == 0 ? 0 : 1]});
             first = false;
         }
         pairs_.expect({golden::tm_marker(g), true, first, -1, -1});
     }
 
-private:
     static StallConfig other(StallConfig s, uint64_t k) {
         s.seed ^= 0x9e3779b97f4a7c15ull * (k + 1);
         return s;
@@ -173,6 +262,7 @@ private:
     std::vector<uint64_t> record_cycles_;
     std::vector<uint64_t> marker_cycles_;  // before feeder_, which reads it
     TmFeatureFeeder feeder_;
+    CameraFeeder camera_;
     FrameSettings<cv::Size>& sizes_;
     int beat_in_record_ = 0;
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +41,7 @@ struct RtlDevice::Impl {
         sim.add(sram);
         sim.add(bus);
         sim.add(uart);
+        if (o.sram_junk) sram.power_up_junk();
         sim.reset();
     }
 
@@ -69,6 +71,42 @@ struct RtlDevice::Impl {
         bus.forget(id);
     }
 
+    // The pair list PAIRS_* announce, read from SRAM through software's own memory port.
+    sw::system::PairList read_pairs() {
+        sw::system::PairList list;
+        const uint32_t count = read(hr::kPairsCount);
+        list.dropped = read(hr::kPairsDropped);
+        const uint32_t base = read(hr::kPairsAddr);
+        const uint32_t kept = std::min(count, formats::sram::kPairsPerBank);
+        for (uint32_t i = 0; i < kept; ++i) {
+            std::array<uint32_t, formats::sram::kPairWords> w{};
+            for (uint32_t j = 0; j < w.size(); ++j)
+                w[j] = sram.word(base + i * formats::sram::kPairWords + j);
+            list.pairs.push_back(formats::sram::unpack_pair(w));
+        }
+        return list;
+    }
+    // The oldest whole list in LIST_DATA (lists go in whole or not at all).
+    std::vector<formats::Feature> read_list() {
+        std::vector<formats::Feature> entries;
+        for (;;) {
+            const uint32_t w = read(hr::kListData);
+            if (formats::pq::kHarrisLayout.is_marker(w)) return entries;
+            entries.push_back(formats::pq::kHarrisLayout.unpack(w));
+        }
+    }
+    // The oldest frame end in STREAK_END and the records queued ahead of any later frame's.
+    sw::color::StreakFrame read_streak_frame() {
+        sw::color::StreakFrame f;
+        const uint32_t end = read(hr::kStreakEnd);
+        f.count = static_cast<uint32_t>(hr::StreakEndCount::get(end));
+        f.dropped = hr::StreakEndDropped::get(end) != 0;
+        const uint32_t words = read(hr::kStreakEndWords);
+        for (uint32_t i = 0; i < words; ++i)
+            f.streaks.push_back(formats::color::unpack_streak(read(hr::kStreakData)));
+        return f;
+    }
+
     RtlDeviceOptions opt;
     Sim<Vhelios_top> sim;
     AxisSource<SData> camera;
@@ -85,6 +123,11 @@ struct RtlDevice::Impl {
     // The sizes of the hardware's last two frames, older first (the matcher's image pair).
     std::array<std::pair<int, int>, 2> sizes{};
     uint64_t reads = 0;
+    std::optional<Settings> mid_frame;  // to write in the middle of the next frame
+    bool after_fault = false;           // the next frame's list matches a broken frame into it
+    bool cut_pending = false;           // the next frame's tuser cuts a frame a fault left open
+    // Results of that cut frame the next frame must skip, one of each kind it produces.
+    unsigned skip_features = 0, skip_lists = 0, skip_streaks = 0;
 };
 
 namespace {
@@ -95,11 +138,16 @@ uint32_t camera_control(bool sensor, formats::camera::BayerPattern p) {
         hr::CamControlPattern::put(formats::camera::pattern_code(p)));
 }
 
+// Every ERR_CLEAR bit: the four cores' flags and counts, ERR_TOP and ERR_CAM.
+constexpr uint32_t kErrClearAll = static_cast<uint32_t>(
+    hr::ErrClearHarris::put(1) | hr::ErrClearTm::put(1) | hr::ErrClearStreak::put(1) |
+    hr::ErrClearPq::put(1) | hr::ErrClearTop::put(1) | hr::ErrClearCam::put(1));
+
 }  // namespace
 
 RtlDevice::RtlDevice(RtlDeviceOptions options) : impl_(std::make_unique<Impl>(options)) {
     // Every cause interrupts; software reads IRQ_STATUS to see which.
-    impl_->write(hr::kIrqEnable, 0x3F);
+    impl_->write(hr::kIrqEnable, hr::kIrqAll);
 }
 
 RtlDevice::~RtlDevice() = default;
@@ -139,9 +187,9 @@ void RtlDevice::configure(const Settings& s) {
     const uint32_t control = static_cast<uint32_t>(
         hr::ControlHarrisEn::put(1) | hr::ControlTmEn::put(tm ? 1 : 0) |
         hr::ControlPqEn::put(tm ? 0 : 1) | hr::ControlColorEn::put(s.color_enable ? 1 : 0) |
-        hr::ControlMode::put(hr::kModeBoth));
+        hr::ControlMaskEn::put(s.color_mask ? 1 : 0) | hr::ControlMode::put(hr::kModeBoth));
     if (!d.written || d.written->features != s.features ||
-        d.written->color_enable != s.color_enable)
+        d.written->color_enable != s.color_enable || d.written->color_mask != s.color_mask)
         d.write(hr::kControl, control);
     if (!d.written || d.written->camera.pattern != s.camera.pattern)
         d.write(hr::kCamControl, camera_control(d.sensor_source, s.camera.pattern));
@@ -179,17 +227,54 @@ RtlDevice::FrameStart RtlDevice::begin_frame(size_t pixels, bool sensor, const c
     d.sizes = {d.sizes[1], {s.width, s.height}};
     if (!d.opt.trace_path.empty() && f.k == d.opt.trace_first)
         d.sim.open_trace(d.opt.trace_path, d.sim.cycle());
+    followed_fault_ = d.after_fault;
+    cut_a_fault_ = d.cut_pending;
+    d.after_fault = false;
+    d.cut_pending = false;
     return f;
 }
 
+HardwareFrame RtlDevice::process_with_tlast_faults(std::span<const uint16_t> rgb565,
+                                                   const std::vector<size_t>& flip) {
+    HardwareFrame out = run_frame(rgb565, &flip);
+    impl_->write(hr::kErrClear, kErrClearAll);
+    return out;
+}
+
+void RtlDevice::configure_in_mid_frame(const Settings& settings) {
+    sw::system::validate(settings);
+    impl_->mid_frame = settings;
+}
+
 HardwareFrame RtlDevice::process(std::span<const uint16_t> rgb565) {
+    return run_frame(rgb565, nullptr);
+}
+
+HardwareFrame RtlDevice::run_frame(std::span<const uint16_t> rgb565,
+                                   const std::vector<size_t>* flip) {
     Impl& d = *impl_;
     const auto [k, hk] = begin_frame(rgb565.size(), false, "frame");
-    const Settings& s = *d.written;
+    // This frame's settings: a write in its middle is for the next one.
+    const Settings s = *d.written;
     std::vector<RtlEvent> events;
     const size_t starts_before = d.camera.user_cycles().size();
-    d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
-    HardwareFrame out = collect(k, hk, events);
+    const size_t w = static_cast<size_t>(s.width);
+    for (size_t i = 0; i < rgb565.size(); ++i) {
+        bool last = (i + 1) % w == 0;
+        if (flip && std::find(flip->begin(), flip->end(), i) != flip->end()) last = !last;
+        d.camera.push(Beat{rgb565[i], last, i == 0});
+    }
+    if (d.mid_frame) {
+        // Software writes the next frame's settings while this one streams in.
+        const uint64_t half = d.camera.sent() - rgb565.size() + rgb565.size() / 2;
+        if (!d.sim.run_until([&] { return d.camera.sent() >= half; }, d.opt.watchdog))
+            throw std::runtime_error("rtl device: frame " + std::to_string(k) +
+                                     " stopped before its middle");
+        const Settings next = *d.mid_frame;
+        d.mid_frame.reset();
+        configure(next);
+    }
+    HardwareFrame out = collect(k, hk, s, events);
     finish_stats(k, d.camera.user_cycles().at(starts_before), d.camera.last_cycle(),
                  std::move(events));
     out.cycles = stats_.cycles;
@@ -217,7 +302,7 @@ HardwareFrame RtlDevice::process_raw(std::span<const uint16_t> raw) {
     d.sensor.push(samples);
 
     std::vector<RtlEvent> events;
-    HardwareFrame out = collect(k, hk, events);
+    HardwareFrame out = collect(k, hk, s, events);
     const std::vector<uint64_t>& at = d.sensor.driven_cycles();
     if (at.size() <= base + last_pixel)
         throw std::runtime_error("rtl device: raw frame " + std::to_string(k) +
@@ -229,14 +314,15 @@ HardwareFrame RtlDevice::process_raw(std::span<const uint16_t> raw) {
     return out;
 }
 
-HardwareFrame RtlDevice::collect(uint64_t k, uint64_t hk, std::vector<RtlEvent>& events) {
+HardwareFrame RtlDevice::collect(uint64_t k, uint64_t hk, const Settings& s,
+                                 std::vector<RtlEvent>& events) {
     Impl& d = *impl_;
-    const Settings& s = *d.written;
     const bool tm = s.features == sw::system::FeatureSource::kTemplateMatch;
     // The matcher sees every frame (docs/system.md): list n matches frame n-1 into frame n.
     bool want_pairs = tm && hk > 0;
     bool want_list = !tm;
     bool want_streaks = s.color_enable;
+    bool want_mask = s.color_enable && s.color_mask;
     bool want_features = true;
     bool want_frame = true;
 
@@ -244,17 +330,19 @@ HardwareFrame RtlDevice::collect(uint64_t k, uint64_t hk, std::vector<RtlEvent>&
     out.index = k;
     d.reads = 0;
     const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
+    const auto left = [&] {
+        return deadline > d.sim.cycle() ? deadline - d.sim.cycle() : 0;
+    };
 
-    while (want_pairs || want_list || want_streaks || want_features || want_frame) {
+    while (want_pairs || want_list || want_streaks || want_mask || want_features || want_frame) {
         auto& dut = d.sim.dut();
-        if (!dut.irq_o && !d.sim.run_until([&] { return d.sim.dut().irq_o != 0; },
-                                           deadline > d.sim.cycle() ? deadline - d.sim.cycle() : 0))
+        if (!dut.irq_o && !d.sim.run_until([&] { return d.sim.dut().irq_o != 0; }, left()))
             throw std::runtime_error(
                 "rtl device: frame " + std::to_string(k) + " not finished within " +
                 std::to_string(d.opt.watchdog) + " cycles (waiting for" +
                 (want_frame ? " FRAME_DONE" : "") + (want_features ? " FEATURES_DONE" : "") +
                 (want_pairs ? " PAIRS_DONE" : "") + (want_list ? " LIST_READY" : "") +
-                (want_streaks ? " STREAKS_READY" : "") + ")");
+                (want_streaks ? " STREAKS_READY" : "") + (want_mask ? " MASK_READY" : "") + ")");
         const uint64_t irq_cycle = d.sim.cycle();
         const uint32_t cause = d.read(hr::kIrqStatus);
         d.write(hr::kIrqStatus, cause);
@@ -263,60 +351,73 @@ HardwareFrame RtlDevice::collect(uint64_t k, uint64_t hk, std::vector<RtlEvent>&
                                         std::pair{hr::IrqPairsDone::lsb, "PAIRS_DONE"},
                                         std::pair{hr::IrqListReady::lsb, "LIST_READY"},
                                         std::pair{hr::IrqStreaksReady::lsb, "STREAKS_READY"},
-                                        std::pair{hr::IrqError::lsb, "ERROR"}})
+                                        std::pair{hr::IrqError::lsb, "ERROR"},
+                                        std::pair{hr::IrqMaskReady::lsb, "MASK_READY"}})
             if ((cause >> bit) & 1u) events.push_back({irq_cycle, std::string("irq ") + name});
         if (hr::IrqFrameDone::get(cause)) want_frame = false;
         if (hr::IrqFeaturesDone::get(cause)) {
-            out.features = d.read(hr::kHarrisFeatures);
-            want_features = false;
+            // The frame a fault left open ends (cut by this frame's tuser) before this one.
+            if (d.skip_features > 0) {
+                --d.skip_features;
+            } else {
+                out.features = d.read(hr::kHarrisFeatures);
+                want_features = false;
+            }
         }
         // A list of an earlier frame (one the priority queue served) is not this frame's.
         if (hr::IrqPairsDone::get(cause) && want_pairs && d.read(hr::kPairsFrame) == hk) {
-            sw::system::PairList list;
-            const uint32_t count = d.read(hr::kPairsCount);
-            list.dropped = d.read(hr::kPairsDropped);
-            const uint32_t base = d.read(hr::kPairsAddr);
-            const uint32_t kept = std::min(count, formats::sram::kPairsPerBank);
-            // Software reads the pairs from SRAM through its own memory port.
-            for (uint32_t i = 0; i < kept; ++i) {
-                std::array<uint32_t, formats::sram::kPairWords> w{};
-                for (uint32_t j = 0; j < w.size(); ++j)
-                    w[j] = d.sram.word(base + i * formats::sram::kPairWords + j);
-                list.pairs.push_back(formats::sram::unpack_pair(w));
-            }
-            out.pairs = std::move(list);
+            out.pairs = d.read_pairs();
             want_pairs = false;
         }
         if (hr::IrqListReady::get(cause)) {
-            std::vector<formats::Feature> entries;
-            for (;;) {
-                const uint32_t w = d.read(hr::kListData);
-                if (formats::pq::kHarrisLayout.is_marker(w)) break;
-                entries.push_back(formats::pq::kHarrisLayout.unpack(w));
+            // Every whole list waiting, oldest first; a cut frame's comes before this one's.
+            while (d.read(hr::kListLevel) > 0) {
+                std::vector<formats::Feature> entries = d.read_list();
+                if (d.skip_lists > 0) {
+                    --d.skip_lists;
+                    continue;
+                }
+                out.list = std::move(entries);
+                want_list = false;
             }
-            out.list = std::move(entries);
-            want_list = false;
+        }
+        if (hr::IrqMaskReady::get(cause) && want_mask) {
+            // Software reads the mask from SRAM, one byte a pixel in the image layout.
+            namespace fs = formats::sram;
+            const uint32_t base = d.read(hr::kMaskAddr);
+            sw::system::GrayImage m{s.width, s.height, {}};
+            m.pixels.resize(static_cast<size_t>(s.width) * static_cast<size_t>(s.height));
+            for (uint32_t y = 0; y < static_cast<uint32_t>(s.height); ++y)
+                for (uint32_t x = 0; x < static_cast<uint32_t>(s.width); ++x)
+                    m.pixels[y * static_cast<uint32_t>(s.width) + x] = static_cast<uint8_t>(
+                        d.sram.word(base + fs::mask_word(x, y)) >> fs::mask_byte_lsb(x));
+            out.mask = std::move(m);
+            want_mask = false;
         }
         if (hr::IrqStreaksReady::get(cause)) {
             while (hr::StreakLevelEnds::get(d.read(hr::kStreakLevel)) > 0) {
-                sw::color::StreakFrame f;
-                const uint32_t end = d.read(hr::kStreakEnd);
-                f.count = static_cast<uint32_t>(hr::StreakEndCount::get(end));
-                f.dropped = hr::StreakEndDropped::get(end) != 0;
-                const uint32_t words = d.read(hr::kStreakEndWords);
-                for (uint32_t i = 0; i < words; ++i)
-                    f.streaks.push_back(formats::color::unpack_streak(d.read(hr::kStreakData)));
+                sw::color::StreakFrame f = d.read_streak_frame();
+                if (d.skip_streaks > 0) {
+                    --d.skip_streaks;
+                    continue;
+                }
                 out.streaks = std::move(f);
+                want_streaks = false;
             }
-            want_streaks = false;
         }
     }
+    // Everything announced was this frame's: nothing of an earlier one may be left behind.
+    if (d.read(hr::kListLevel) != 0 || d.read(hr::kStreakLevel) != 0)
+        throw std::runtime_error("rtl device: frame " + std::to_string(k) +
+                                 " left results of another frame in LIST_DATA / STREAK_DATA");
 
     out.status.harris_frame_err = static_cast<uint8_t>(d.read(hr::kErrHarris));
     out.status.tm_frame_err = static_cast<uint8_t>(hr::ErrFrame::get(d.read(hr::kErrTm)));
     out.status.streak_frame_err = static_cast<uint8_t>(d.read(hr::kErrStreak));
     out.status.tm_overflow = d.read(hr::kCntTmOverflow);
     out.status.streak_dropped = d.read(hr::kCntStreakDropped);
+    out.status.top_err = static_cast<uint16_t>(d.read(hr::kErrTop));
+    if (cut_a_fault_) d.write(hr::kErrClear, kErrClearAll);
 
     return out;
 }
@@ -334,6 +435,56 @@ void RtlDevice::finish_stats(uint64_t k, uint64_t start, uint64_t last_pixel,
     stats_.events = std::move(events);
     if (!d.opt.trace_path.empty() && k == d.opt.trace_last) d.sim.close_trace();
     if (!d.sram.ok()) throw std::runtime_error("rtl device: " + d.sram.error());
+}
+
+FaultReport RtlDevice::inject_camera(const std::vector<Beat>& beats) {
+    Impl& d = *impl_;
+    if (!d.written) configure(Settings{});
+    const Settings s = *d.written;
+    FaultReport r;
+    for (const Beat& b : beats) {
+        d.camera.push(b);
+        if (b.user) ++r.frames;
+    }
+    if (!d.sim.run_until([&] { return d.camera.idle(); }, d.opt.watchdog))
+        throw std::runtime_error("rtl device: the camera's broken beats were not taken");
+    // Software takes every result the broken frames bring and drops it, until the hardware
+    // has been quiet for a while (a frame's worth of Harris flush and matching).
+    const uint64_t quiet = 8ull * static_cast<uint64_t>(s.width) * s.height + 200'000;
+    const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
+    for (;;) {
+        const uint64_t until = d.sim.cycle() + quiet;
+        d.sim.run_until([&] { return d.sim.dut().irq_o != 0 || d.sim.cycle() >= until; },
+                        quiet + 1);
+        if (!d.sim.dut().irq_o) break;
+        if (d.sim.cycle() > deadline)
+            throw std::runtime_error("rtl device: the hardware never settled after broken beats");
+        const uint32_t cause = d.read(hr::kIrqStatus);
+        d.write(hr::kIrqStatus, cause);
+        while (d.read(hr::kListLevel) > 0) d.read_list();
+        while (hr::StreakLevelEnds::get(d.read(hr::kStreakLevel)) > 0) d.read_streak_frame();
+    }
+    r.left_open = hr::StatusCamActive::get(d.read(hr::kStatus)) != 0;
+    r.err_harris = d.read(hr::kErrHarris);
+    r.err_tm = d.read(hr::kErrTm);
+    r.err_streak = d.read(hr::kErrStreak);
+    r.err_pq = d.read(hr::kErrPq);
+    r.err_top = d.read(hr::kErrTop);
+    r.cam_errors = d.read(hr::kCntCamErrors);
+    d.write(hr::kErrClear, kErrClearAll);
+    d.write(hr::kIrqStatus, hr::kIrqAll);
+    d.write(hr::kCntClear, 1);
+    d.hw_frames += r.frames;
+    d.after_fault = true;
+    if (r.left_open) {
+        // The open frame's results arrive during the next frame, ahead of its own.
+        d.cut_pending = true;
+        d.skip_features = 1;
+        d.skip_lists = s.features == sw::system::FeatureSource::kPriorityQueue ? 1 : 0;
+        d.skip_streaks = s.color_enable ? 1 : 0;
+    }
+    if (!d.sram.ok() && !d.opt.sram_junk) throw std::runtime_error("rtl device: " + d.sram.error());
+    return r;
 }
 
 std::array<sw::system::GrayImage, 2> RtlDevice::matcher_images() {
@@ -364,25 +515,108 @@ std::array<sw::system::GrayImage, 2> RtlDevice::matcher_images() {
 }
 
 void RtlDevice::abort_frame(std::span<const uint16_t> rgb565, size_t pixels) {
+    abort(rgb565, AbortPoint::kMidFrame, pixels);
+}
+
+bool RtlDevice::abort(std::span<const uint16_t> rgb565, AbortPoint point, size_t pixels) {
     Impl& d = *impl_;
     if (!d.written) configure(Settings{});
     const Settings& s = *d.written;
-    if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height) ||
-        pixels == 0 || pixels >= rgb565.size())
-        throw std::invalid_argument("rtl device: abort_frame needs a part of a whole frame");
-    for (size_t i = 0; i < pixels; ++i)
+    const size_t n = rgb565.size();
+    if (n != static_cast<size_t>(s.width) * static_cast<size_t>(s.height) ||
+        (point == AbortPoint::kMidFrame && (pixels == 0 || pixels >= n)))
+        throw std::invalid_argument(
+            "rtl device: abort needs a whole frame (and for kMidFrame a "
+            "part of it)");
+    const size_t in = point == AbortPoint::kMidFrame ? pixels : n;
+    for (size_t i = 0; i < in; ++i)
         d.camera.push(Beat{rgb565[i], (i + 1) % static_cast<size_t>(s.width) == 0, i == 0});
     if (!d.sim.run_until([&] { return d.camera.idle(); }, d.opt.watchdog))
         throw std::runtime_error("rtl device: the cut frame's pixels were not taken");
+    bool cut_work = true;
+    if (point != AbortPoint::kMidFrame) {
+        // The first announcement of the kind asked for: the frame is in (the matcher starts on
+        // it), or a result software starts to read.
+        const uint32_t want =
+            point == AbortPoint::kMidSearch
+                ? static_cast<uint32_t>(hr::IrqFrameDone::put(1))
+                : static_cast<uint32_t>(hr::IrqListReady::put(1) | hr::IrqStreaksReady::put(1));
+        cut_work = false;
+        const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
+        while (!cut_work && d.sim.cycle() < deadline) {
+            if (!d.sim.run_until([&] { return d.sim.dut().irq_o != 0; }, deadline - d.sim.cycle()))
+                break;
+            const uint32_t cause = d.read(hr::kIrqStatus);
+            d.write(hr::kIrqStatus, cause);
+            if ((cause & want) == 0) continue;
+            cut_work = true;
+            if (point == AbortPoint::kMidReadout) {
+                // Half of what is waiting, then the reset.
+                const uint32_t words = d.read(hr::kListLevel);
+                for (uint32_t i = 0; i < words / 2; ++i) d.read(hr::kListData);
+                const uint32_t recs = hr::StreakLevelRecords::get(d.read(hr::kStreakLevel));
+                for (uint32_t i = 0; i < recs / 2; ++i) d.read(hr::kStreakData);
+            }
+        }
+    }
     d.write(hr::kControl,
             d.read(hr::kControl) | static_cast<uint32_t>(hr::ControlSoftReset::put(1)));
     for (int i = 0; i < 16; ++i) d.sim.tick();
-    d.write(hr::kErrClear, 0x1F);
-    d.write(hr::kIrqStatus, 0x3F);
+    d.write(hr::kErrClear, kErrClearAll);
+    d.write(hr::kIrqStatus, hr::kIrqAll);
     d.write(hr::kCntClear, 1);
     d.hw_frames = 0;
     d.sensor_needs_blanking = true;
+    d.after_fault = false;
+    d.cut_pending = false;
+    d.skip_features = d.skip_lists = d.skip_streaks = 0;
     ++d.frames;
+    return cut_work;
+}
+
+void RtlDevice::stream_unread(std::span<const uint16_t> rgb565) {
+    Impl& d = *impl_;
+    if (!d.written) configure(Settings{});
+    const Settings& s = *d.written;
+    if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height))
+        throw std::invalid_argument("rtl device: stream_unread needs a whole frame");
+    d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
+    ++d.frames;
+    ++d.hw_frames;
+    bool harris = false;
+    const uint64_t deadline = d.sim.cycle() + d.opt.watchdog;
+    while (!harris) {
+        if (!d.sim.run_until([&] { return d.sim.dut().irq_o != 0; },
+                             deadline > d.sim.cycle() ? deadline - d.sim.cycle() : 0))
+            throw std::runtime_error("rtl device: an unread frame never finished");
+        const uint32_t cause = d.read(hr::kIrqStatus);
+        d.write(hr::kIrqStatus, cause);
+        harris = hr::IrqFeaturesDone::get(cause) != 0;
+    }
+    // The priority queue's readout and the streak finder's last words follow Harris's marker.
+    for (int i = 0; i < 2000; ++i) d.sim.tick();
+    d.write(hr::kIrqStatus, hr::kIrqAll);
+}
+
+std::vector<formats::Feature> RtlDevice::read_list() {
+    if (impl_->read(hr::kListLevel) == 0) return {};
+    return impl_->read_list();
+}
+
+void RtlDevice::drain_results() {
+    Impl& d = *impl_;
+    while (d.read(hr::kListLevel) > 0) d.read_list();
+    while (hr::StreakLevelEnds::get(d.read(hr::kStreakLevel)) > 0) d.read_streak_frame();
+    while (hr::StreakLevelRecords::get(d.read(hr::kStreakLevel)) > 0) d.read(hr::kStreakData);
+    d.write(hr::kIrqStatus, hr::kIrqAll);
+}
+
+void RtlDevice::push_link_unchecked(std::span<const uint8_t> bytes) {
+    for (uint8_t b : bytes) impl_->write(hr::kUartTx, b);
+}
+
+void RtlDevice::idle(uint64_t cycles) {
+    for (uint64_t i = 0; i < cycles; ++i) impl_->sim.tick();
 }
 
 void RtlDevice::send_link(std::span<const uint8_t> bytes) {

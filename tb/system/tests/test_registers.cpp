@@ -3,6 +3,8 @@
 // AXI4-Lite corner cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdint>
 #include <random>
 #include <string>
@@ -138,13 +140,20 @@ TEST(SystemRegisters, ReadOnlyIgnoresWritesAndUnmappedIsSlverr) {
         EXPECT_EQ(b.write(r.offset, ~before), kAxiOkay);
         EXPECT_EQ(b.rd(r.offset), before);
     }
-    // Holes in the map, the colors the build does not have, the end of the window.
-    for (uint32_t a : {0x028u, 0x02Cu, 0x03Cu, 0x048u, 0x074u, 0x08Cu, 0x0A0u, 0x0FCu, 0x114u,
-                       0x148u, 0x1ACu, 0x1D0u, 0x800u, 0xFFCu}) {
+    // Every word of the window the map does not give this build: holes, the colors the build
+    // does not have, the end of the window (taken from the map, so a new register is no hole).
+    unsigned holes = 0;
+    for (uint32_t a = 0; a < (1u << hr::kAddrBits); a += 4) {
+        const bool is_reg = std::any_of(
+            hr::kRegisters.begin(), hr::kRegisters.end(),
+            [&](const hr::RegDesc& r) { return r.offset == a && hr::mapped(r, kBuild.colors); });
+        if (is_reg) continue;
         SCOPED_TRACE(helios::tb::hex(a));
         EXPECT_EQ(b.read(a).resp, kAxiSlverr);
         EXPECT_EQ(b.write(a, 0x12345678), kAxiSlverr);
+        ++holes;
     }
+    EXPECT_GT(holes, 900u);
 }
 
 // Every order of the write channels, back-to-back requests, and a master that holds BREADY /

@@ -13,12 +13,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "helios/formats/registers.hpp"
+#include "helios/formats/sram.hpp"
 #include "helios/golden/rgb565.hpp"
 #include "helios/golden/system_device.hpp"
 #include "helios/tb/fst_names.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/random.hpp"
 #include "helios/tb/system/rtl_device.hpp"
+#include "helios/tb/vectors.hpp"
 #include "lockstep.hpp"
 
 namespace hs = helios::sw::system;
@@ -35,7 +37,8 @@ std::vector<uint16_t> scene(const cv::Mat& bgr, int dx, int dy, cv::Size size) {
 }
 
 cv::Mat photograph() {
-    const cv::Mat m = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png");
+    const cv::Mat m =
+        helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
     if (m.empty()) throw std::runtime_error("cannot read fruits_160x120.png");
     return m;
 }
@@ -101,6 +104,42 @@ TEST(SystemLockstep, SettingsChangingEveryFrame) {
     }
 }
 
+// The color mask (CONTROL.MASK_EN): every pixel's labels read back from SRAM equal the golden
+// thresholds', on a width whose lines end in a short word too; masks alternate between the two
+// banks, none is written while the enable is off, and no word is lost.
+TEST(SystemColorMask, EveryPixelInSramAlternatingBanks) {
+    namespace fsr = helios::formats::sram;
+    const cv::Mat photo = photograph();
+    RtlDevice rtl;
+    helios::golden::GoldenDevice golden;
+    hs::Settings s;
+    s.width = 160;
+    s.height = 120;
+    s.color_mask = true;
+    std::vector<uint32_t> banks;
+    size_t labelled = 0;
+    for (int k = 0; k < 6; ++k) {
+        if (k == 2) s.width = 157, s.height = 41;  // 157 = 4 * 39 + 1: a one-pixel last word
+        if (k == 4) s.color_mask = false;
+        if (k == 5) s.color_mask = true;
+        golden.configure(s);
+        rtl.configure(s);
+        const std::vector<uint16_t> f = scene(photo, k, k % 2, {s.width, s.height});
+        const hs::HardwareFrame g = golden.process(f);
+        const hs::HardwareFrame r = rtl.process(f);
+        expect_same(g, r, static_cast<uint64_t>(k));
+        ASSERT_EQ(r.mask.has_value(), s.color_mask) << "frame " << k;
+        banks.push_back(rtl.read_reg(hr::kMaskAddr));
+        if (r.mask)
+            for (uint8_t p : r.mask->pixels) labelled += p != 0;
+    }
+    // Frames 0..3 and 5 wrote masks; frame 4 left MASK_ADDR where frame 3 put it.
+    const uint32_t b0 = fsr::mask_bank_base(0), b1 = fsr::mask_bank_base(1);
+    EXPECT_EQ(banks, (std::vector<uint32_t>{b0, b1, b0, b1, b1, b0}));
+    EXPECT_GT(labelled, 500u) << "the dots' pixels carry labels";
+    EXPECT_EQ(rtl.read_reg(hr::kCntMaskDropped), 0u);
+}
+
 // A soft reset in the middle of a frame: the next frames are processed as by hardware fresh
 // from reset, with nothing of the cut frame left (no stale pairs, list, streaks or errors).
 TEST(SystemLockstep, SoftResetInMidFrameThenCorrectFrames) {
@@ -133,7 +172,7 @@ TEST(SystemLockstep, SoftResetInMidFrameThenCorrectFrames) {
 // exactly; docs/system.md gives them). Frame 1 adds the template matcher's pairs of frame 0.
 TEST(SystemCycles, FullFrameOnePixelPerClock) {
     cv::Mat gray =
-        cv::imread(std::string(HELIOS_VECTORS_DIR) + "/aero1_640x480.png", cv::IMREAD_GRAYSCALE);
+        helios::tb::vectors::load("aero1_640x480.png", helios::tb::vectors::Channels::kGray);
     ASSERT_FALSE(gray.empty());
     cv::Mat bgr;
     cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
@@ -160,12 +199,13 @@ TEST(SystemCycles, FullFrameOnePixelPerClock) {
                     r.pairs ? r.pairs->pairs.size() : size_t{0});
     }
     EXPECT_EQ(rtl.read_reg(hr::kCntCamStall), 0u) << "the camera was never held back";
-    // Frame 0: W*H pixels, Harris's 3W + 3 flush, then 43 cycles of pipeline, interrupt and the
+    // Frame 0: W*H pixels, Harris's 3W + 3 flush, then 52 cycles of pipeline, interrupt and the
     // register reads of its results. Frame 1: matching frame 0's 1,736 features into frame 1
-    // takes the frame's arrival and 714,380 cycles more (about 590 cycles a pair, the pair
-    // write-back included); at 30 frames per second a frame period is 3.33 M cycles.
+    // takes the frame's arrival and 700,469 cycles more (about 582 cycles a pair, the image's
+    // writes and the pair write-back included); at 30 frames per second a frame period is
+    // 3.33 M cycles.
     EXPECT_EQ(cycles[0], 309'166u);
-    EXPECT_EQ(cycles[1], 1'023'546u);
+    EXPECT_EQ(cycles[1], 1'009'635u);
 }
 
 // docs/gtkw/helios_top.gtkw names only signals a trace of the top has.

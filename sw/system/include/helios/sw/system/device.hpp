@@ -70,6 +70,7 @@ struct Settings {
     int pred_a = 0;
     int pred_b = 0;
     bool color_enable = true;  // the colour path (HSV, thresholds, streaks)
+    bool color_mask = false;   // the thresholds' labels into SRAM as well (needs color_enable)
     std::array<HsvBox, 2> colors{kRedBox, kCyanBox};
     CameraSettings camera;
     friend bool operator==(const Settings&, const Settings&) = default;
@@ -102,6 +103,7 @@ struct Status {
     uint8_t streak_frame_err = 0;
     uint32_t tm_overflow = 0;     // features lost to the template matcher's full FIFO
     uint32_t streak_dropped = 0;  // streak words lost to a full FIFO
+    uint16_t top_err = 0;         // the top's own: camera framing errors, lost lists and bytes
     uint32_t camera_err = 0;      // ERR_CAM: the camera front end's flags (raw frames)
     friend bool operator==(const Status&, const Status&) = default;
 };
@@ -119,6 +121,9 @@ struct HardwareFrame {
     std::optional<std::vector<formats::Feature>> list;
     // This frame's streaks; absent when Settings::color_enable is false.
     std::optional<color::StreakFrame> streaks;
+    // Its color mask, one byte a pixel (bit c: color c's box holds the pixel), row-major; present
+    // when Settings::color_mask and color_enable are set.
+    std::optional<GrayImage> mask;
     Status status;
     uint64_t cycles = 0;  // co-simulation: clock cycles the frame took (0 for a model)
 };
