@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Colour balance: per-channel U4.8 gains set at run time, rounded half up and saturated, one pixel per clock.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/camera.md section 5: out = min((in * gain + 128) >> 8, 2^DATA_W - 1) per channel. The
 // gains are sampled with each frame's tuser beat, which already uses the new values, so a frame
@@ -33,10 +34,10 @@ module camera_balance #(
 
   generate
     if (DATA_W < 8 || DATA_W > 16) begin : gen_bad_data
-      $error("camera_balance: DATA_W must be in 8..16");
+      `HELIOS_PARAM_ERROR("camera_balance: DATA_W must be in 8..16")
     end
     if (CAM_GAIN_W != 12 || CAM_GAIN_FRAC != 8) begin : gen_bad_gain
-      $error("camera_balance: the gain ports are declared for U4.8");
+      `HELIOS_PARAM_ERROR("camera_balance: the gain ports are declared for U4.8")
     end
   endgenerate
 

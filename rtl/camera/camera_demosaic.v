@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Bilinear Bayer demosaicer, bit-exact with OpenCV's cv::demosaicing including its border: raw pixels in, {R, G, B} out, one pixel per clock.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/camera.md sections 3 and 4 are the specification. Five register stages (framing;
 // line-buffer read and window, both in window3x3 with three stored rows; means; output)
@@ -42,16 +43,16 @@ module camera_demosaic #(
 
   generate
     if (WIDTH < 3 || WIDTH > 1024) begin : gen_bad_width
-      $error("camera_demosaic: WIDTH must be in 3..1024");
+      `HELIOS_PARAM_ERROR("camera_demosaic: WIDTH must be in 3..1024")
     end
     if (HEIGHT < 3 || HEIGHT > 1021) begin : gen_bad_height
-      $error("camera_demosaic: HEIGHT must be in 3..1021 (the flush rows need HEIGHT + 2 < 1024)");
+      `HELIOS_PARAM_ERROR("camera_demosaic: HEIGHT must be in 3..1021 (the flush rows need HEIGHT + 2 < 1024)")
     end
     if (DATA_W < 8 || DATA_W > 16) begin : gen_bad_data
-      $error("camera_demosaic: DATA_W must be in 8..16");
+      `HELIOS_PARAM_ERROR("camera_demosaic: DATA_W must be in 8..16")
     end
     if (FRAME_ERR_W != 5) begin : gen_bad_err_w
-      $error("camera_demosaic: frame_err_o is declared for FRAME_ERR_W = 5");
+      `HELIOS_PARAM_ERROR("camera_demosaic: frame_err_o is declared for FRAME_ERR_W = 5")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The camera front end of thesis 2.5.2: MT9V022 sensor bus in, demosaiced, colour-balanced RGB565 AXI4-Stream out.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/camera.md: camera_sensor_if -> camera_demosaic -> camera_balance -> camera_rgb565.
 // The demosaicer takes its frame size from the sensor interface's frame_w_o/frame_h_o (sampled
@@ -49,7 +50,7 @@ module camera_front #(
 
   generate
     if (WIDTH < 3 || HEIGHT < 3) begin : gen_bad_size
-      $error("camera_front: the demosaicer needs WIDTH and HEIGHT of at least 3");
+      `HELIOS_PARAM_ERROR("camera_front: the demosaicer needs WIDTH and HEIGHT of at least 3")
     end
   endgenerate
 

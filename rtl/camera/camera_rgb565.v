@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Packs {R, G, B} pixels of DATA_W bits per channel into RGB565 by truncation (the top 5, 6, 5 bits), one pixel per clock.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/camera.md section 6: round toward zero, the conversion the RGB runs of the system use
 // (golden::rgb888_to_rgb565), so an exactly demosaiced 8-bit pixel packs into the same word.
@@ -28,10 +29,10 @@ module camera_rgb565 #(
 
   generate
     if (DATA_W < 8 || DATA_W > 16) begin : gen_bad_data
-      $error("camera_rgb565: DATA_W must be in 8..16");
+      `HELIOS_PARAM_ERROR("camera_rgb565: DATA_W must be in 8..16")
     end
     if (RGB565_W != 16) begin : gen_bad_word
-      $error("camera_rgb565: m_axis_tdata is declared for a 16-bit RGB565 word");
+      `HELIOS_PARAM_ERROR("camera_rgb565: m_axis_tdata is declared for a 16-bit RGB565 word")
     end
   endgenerate
 

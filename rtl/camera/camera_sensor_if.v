@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // MT9V022 parallel bus (pixel-clock enable, FRAME_VALID, LINE_VALID, DOUT[9:0]) to an AXI4-Stream that carries only whole frames.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/camera.md section 2 is the specification. The bus is registered on every clock and
 // acted on in the cycles where the registered pix_ce_i is high (one sample per pixel clock).
@@ -49,19 +50,19 @@ module camera_sensor_if #(
 
   generate
     if (WIDTH < 1 || WIDTH > 1024) begin : gen_bad_width
-      $error("camera_sensor_if: WIDTH must be in 1..1024 (the camera chain's limit)");
+      `HELIOS_PARAM_ERROR("camera_sensor_if: WIDTH must be in 1..1024 (the camera chain's limit)")
     end
     if (HEIGHT < 1 || HEIGHT > 1021) begin : gen_bad_height
-      $error("camera_sensor_if: HEIGHT must be in 1..1021 (the camera chain's limit)");
+      `HELIOS_PARAM_ERROR("camera_sensor_if: HEIGHT must be in 1..1021 (the camera chain's limit)")
     end
     if (DATA_W != 8 && DATA_W != 10) begin : gen_bad_data
-      $error("camera_sensor_if: DATA_W must be 8 or 10");
+      `HELIOS_PARAM_ERROR("camera_sensor_if: DATA_W must be 8 or 10")
     end
     if (FIFO_DEPTH_LOG2 < 2 || FIFO_DEPTH_LOG2 > 10) begin : gen_bad_fifo
-      $error("camera_sensor_if: FIFO_DEPTH_LOG2 must be in 2..10");
+      `HELIOS_PARAM_ERROR("camera_sensor_if: FIFO_DEPTH_LOG2 must be in 2..10")
     end
     if (FRAME_ERR_W != 5) begin : gen_bad_err_w
-      $error("camera_sensor_if: frame_err_o is declared for FRAME_ERR_W = 5");
+      `HELIOS_PARAM_ERROR("camera_sensor_if: frame_err_o is declared for FRAME_ERR_W = 5")
     end
   endgenerate
 

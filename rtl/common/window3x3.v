@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // 3x3 sliding window over a raster stream of items: the rows above the incoming one in block RAM, the window in registers.
 `default_nettype none
+`include "helios_check.vh"
 
 // Items are keyed by their column tag, not by clock cycles: the window shifts only on a valid
 // item, so source idles and pipeline bubbles never disturb the geometry. The RAM word at column
@@ -35,13 +36,13 @@ module window3x3 #(
 
   generate
     if (WIDTH < 3) begin : gen_bad_width
-      $error("window3x3: WIDTH must be at least 3");
+      `HELIOS_PARAM_ERROR("window3x3: WIDTH must be at least 3")
     end
     if (TAG_W < ADDR_W) begin : gen_bad_tag
-      $error("window3x3: the tag must hold the column address");
+      `HELIOS_PARAM_ERROR("window3x3: the tag must hold the column address")
     end
     if (ROWS != 2 && ROWS != 3) begin : gen_bad_rows
-      $error("window3x3: ROWS must be 2 or 3");
+      `HELIOS_PARAM_ERROR("window3x3: ROWS must be 2 or 3")
     end
   endgenerate
 

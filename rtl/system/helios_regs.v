@@ -140,7 +140,7 @@ module helios_regs #(
       `HELIOS_PARAM_ERROR("helios_regs: MAX_W must be in 8..1024 and MAX_H in 8..512")
     end
     if (CAMERA < 0 || CAMERA > 1) begin : gen_bad_camera
-      $error("helios_regs: CAMERA must be 0 or 1");
+      `HELIOS_PARAM_ERROR("helios_regs: CAMERA must be 0 or 1")
     end
   endgenerate
 

@@ -95,7 +95,7 @@ module helios_top #(
       `HELIOS_PARAM_ERROR("helios_top: STREAK_FIFO_LOG2 must be in 2..14 (STREAK_LEVEL.RECORDS is 16 bits)")
     end
     if (CAMERA < 0 || CAMERA > 1) begin : gen_bad_camera
-      $error("helios_top: CAMERA must be 0 or 1");
+      `HELIOS_PARAM_ERROR("helios_top: CAMERA must be 0 or 1")
     end
     if (LIST_FIFO_LOG2 < 2 || LIST_FIFO_LOG2 > 7 || (1 << LIST_FIFO_LOG2) < PQ_N + 1) begin : gen_bad_list_fifo
       `HELIOS_PARAM_ERROR("helios_top: LIST_FIFO_LOG2 must be in 2..7 and hold a whole list (PQ_N + 1 words)")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Writes the color thresholds' per-pixel labels into SRAM banks for software, and announces each complete mask.
 `default_nettype none
+`include "helios_check.vh"
 
 // Thesis 5.3: the thresholded image goes to memory as well as to the streak finder. Each
 // pixel's labels (bit c for color c) take one byte, in the image ring's layout (word
@@ -43,10 +44,10 @@ module mask_writer #(
 
   generate
     if (COLORS < 1 || COLORS > 8) begin : gen_bad_colors
-      $error("mask_writer: COLORS must be in 1..8");
+      `HELIOS_PARAM_ERROR("mask_writer: COLORS must be in 1..8")
     end
     if (FIFO_LOG2 < 2 || FIFO_LOG2 > 8) begin : gen_bad_fifo
-      $error("mask_writer: FIFO_LOG2 must be in 2..8");
+      `HELIOS_PARAM_ERROR("mask_writer: FIFO_LOG2 must be in 2..8")
     end
   endgenerate
 

@@ -80,7 +80,7 @@ module tm_core #(
       `HELIOS_PARAM_ERROR("tm_core: P must be in 1..8")
     end
     if (SQ_DSP < 0 || SQ_ROM < 0 || SQ_DSP + SQ_ROM > P) begin : gen_bad_sq
-      $error("tm_core: SQ_DSP and SQ_ROM must be at least 0 and add up to at most P");
+      `HELIOS_PARAM_ERROR("tm_core: SQ_DSP and SQ_ROM must be at least 0 and add up to at most P")
     end
   endgenerate
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // SSD processing element: one 8x8 template against every 8x8 window of a 64x32 search area, keeping the minimum and its neighbours.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/tm.md sections 2 and 5. Two job slots: while one job's search area is scanned, the
 // next one's words load into the other half of the row banks, so the PE computes back to back
@@ -58,7 +59,7 @@ module tm_pe #(
 
   generate
     if (SQ < 0 || SQ > 2) begin : gen_bad_sq
-      $error("tm_pe: SQ must be 0 (DSP48), 1 (block-RAM table) or 2 (LUT logic)");
+      `HELIOS_PARAM_ERROR("tm_pe: SQ must be 0 (DSP48), 1 (block-RAM table) or 2 (LUT logic)")
     end
   endgenerate
 

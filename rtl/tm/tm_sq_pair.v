@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Two squares of template-minus-search pixel differences per clock, from DSP multipliers, a block-RAM table or LUT logic.
 `default_nettype none
+`include "helios_check.vh"
 
 // docs/tm.md sections 2 and 5. A PE needs 64 squares per clock; where they come from is a
 // resource choice (Virtex-4 FX60: 128 DSP48s, 232 block RAMs), so each PE picks one kind:
@@ -28,7 +29,7 @@ module tm_sq_pair #(
 
   generate
     if (KIND < 0 || KIND > 2) begin : gen_bad_kind
-      $error("tm_sq_pair: KIND must be 0 (DSP48), 1 (block-RAM table) or 2 (LUT logic)");
+      `HELIOS_PARAM_ERROR("tm_sq_pair: KIND must be 0 (DSP48), 1 (block-RAM table) or 2 (LUT logic)")
     end
   endgenerate
 

@@ -29,7 +29,7 @@ using helios::tb::kAxiSlverr;
 namespace {
 
 // The build registered in rtl/system/CMakeLists.txt (helios_top's defaults).
-constexpr hr::BuildParams kBuild{640, 480, 4, 2, 20, 3};
+constexpr hr::BuildParams kBuild{};  // the default build, Vhelios_top
 
 // The top with its bus master, SRAM, camera and serial line, for register-level tests.
 struct Bench {

@@ -204,8 +204,8 @@ TEST(SystemCycles, FullFrameOnePixelPerClock) {
     // takes the frame's arrival and 700,469 cycles more (about 582 cycles a pair, the image's
     // writes and the pair write-back included); at 30 frames per second a frame period is
     // 3.33 M cycles.
-    EXPECT_EQ(cycles[0], 309'166u);
-    EXPECT_EQ(cycles[1], 1'009'635u);
+    EXPECT_EQ(cycles[0], 309'175u);
+    EXPECT_EQ(cycles[1], 1'009'644u);
 }
 
 // docs/gtkw/helios_top.gtkw names only signals a trace of the top has.

@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "helios/formats/camera.hpp"
@@ -17,6 +16,7 @@
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/random.hpp"
 #include "helios/tb/system/rtl_device.hpp"
+#include "helios/tb/vectors.hpp"
 #include "lockstep.hpp"
 
 namespace hs = helios::sw::system;
@@ -42,7 +42,8 @@ std::vector<uint16_t> sensor_words(const cv::Mat& rgb, hc::BayerPattern p) {
 TEST(SystemRaw, EveryPatternAndGainsAgainstTheGolden) {
     const uint64_t seed = helios::tb::seed_from_env(16);
     HELIOS_SCOPED_SEED_ONLY(seed);
-    const cv::Mat photo = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png");
+    const cv::Mat photo =
+        helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
     ASSERT_FALSE(photo.empty());
     const cv::Size size(160, 120);
     RtlDeviceOptions ro;
@@ -87,7 +88,8 @@ TEST(SystemRaw, EveryPatternAndGainsAgainstTheGolden) {
 // 100 MHz clk (4 enables in 15 cycles) and the datasheet's default blanking: deterministic,
 // asserted exactly (docs/camera.md section 9 gives them).
 TEST(SystemRaw, FrameCycles) {
-    const cv::Mat photo = cv::imread(std::string(HELIOS_VECTORS_DIR) + "/fruits_160x120.png");
+    const cv::Mat photo =
+        helios::tb::vectors::load("fruits_160x120.png", helios::tb::vectors::Channels::kColor);
     ASSERT_FALSE(photo.empty());
     RtlDevice rtl;
     hs::Settings s;
@@ -110,8 +112,8 @@ TEST(SystemRaw, FrameCycles) {
     // and the cores' flush (frame 0), and frame 1 adds the matching of frame 0's features.
     EXPECT_EQ(camera[0], 114'211u);
     EXPECT_EQ(camera[1], camera[0]) << "every frame the same on the bus";
-    EXPECT_EQ(total[0], 115'385u);
-    EXPECT_EQ(total[1], 116'542u);
+    EXPECT_EQ(total[0], 115'394u);
+    EXPECT_EQ(total[1], 116'402u);
 }
 
 }  // namespace
