@@ -26,7 +26,7 @@ build: deps configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# Verilator -Wall on every registered core variant, Yosys synth_xilinx with no latches, the RTL
+# Verilator -Wall on every registered core variant, a Yosys elaboration with no latch, the RTL
 # file headers, and the C++ format: rebuilt only for what changed (CMake dependencies).
 lint: deps configure format-check
 	cmake --build $(BUILD) -j$(JOBS) --target lint

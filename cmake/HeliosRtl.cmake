@@ -189,33 +189,49 @@ function(helios_rtl_targets)
             VERBATIM)
         list(APPEND stamps "${ivstamp}")
 
-        # Yosys synth_xilinx; a latch left after it is an LDCE/LDPE primitive, and none is
-        # allowed, nor is any cell left unmapped (an internal $ cell). The xc7 run is part of
-        # lint. The include path goes in verilog_defaults so that the modules hierarchy -libdir
-        # loads find helios_formats.vh too. Besides the stat table: the same as JSON, the
-        # multipliers left when DSP mapping starts (<name>.mul.json; constant products have
-        # become adders by then), and the longest path through combinational cells of the
-        # mapped netlist (<name>.ltp; flip-flops, block RAMs and I/O buffers end a path).
+        # Yosys reads every variant the way synthesis does. The include path goes in
+        # verilog_defaults so that the modules hierarchy -libdir loads find helios_formats.vh too.
+        # A parameter set goes through chparam on the top read with -defer: read without it, the
+        # top is elaborated with its defaults and hierarchy would rename the re-derived one, so
+        # -top would not find it.
+        set(ydirs "")
+        set(incs "")
+        foreach(d ${dirs})
+            string(APPEND ydirs " -libdir ${HELIOS_RTL_DIR}/${d}")
+            string(APPEND incs " -I${HELIOS_RTL_DIR}/${d}")
+        endforeach()
+        set(chparams "")
+        set(defer "")
+        foreach(p ${params})
+            string(REPLACE "=" " " pv "${p}")
+            string(APPEND chparams " -set ${pv}")
+        endforeach()
+        if(chparams)
+            set(chparams "; chparam${chparams} ${top}")
+            set(defer " -defer")
+        endif()
+
+        # Lint's Yosys check: no latch inferred anywhere in the elaborated design. proc turns
+        # every incompletely assigned combinational signal into a $dlatch cell, so this finds
+        # what synth_xilinx would map to LDCE/LDPE, in seconds rather than the minutes a full
+        # synthesis of the top takes (that stays in make synth, which also rejects them).
+        set(lstamp "${HELIOS_LINT_DIR}/${name}.latch.ok")
+        add_custom_command(OUTPUT "${lstamp}"
+            COMMAND ${HELIOS_YOSYS} -q -l "${HELIOS_LINT_DIR}/${name}.latch.log" -p
+                    "verilog_defaults -add${incs}; read_verilog${defer} ${src}${chparams}; hierarchy -check -top ${top}${ydirs}; proc; flatten; select -assert-none t:$dlatch t:$adlatch t:$dlatchsr t:$_DLATCH_*"
+            COMMAND ${CMAKE_COMMAND} -E touch "${lstamp}"
+            DEPENDS ${deps}
+            COMMENT "lint: yosys latch check ${name}"
+            VERBATIM)
+        list(APPEND stamps "${lstamp}")
+
+        # Yosys synth_xilinx (make synth): a latch left after it is an LDCE/LDPE primitive, and
+        # none is allowed, nor is any cell left unmapped (an internal $ cell). Besides the stat
+        # table: the same as JSON, the multipliers left when DSP mapping starts (<name>.mul.json;
+        # constant products have become adders by then), and the longest path through
+        # combinational cells of the mapped netlist (<name>.ltp; flip-flops, block RAMs and I/O
+        # buffers end a path).
         if(synth)
-            set(ydirs "")
-            set(incs "")
-            foreach(d ${dirs})
-                string(APPEND ydirs " -libdir ${HELIOS_RTL_DIR}/${d}")
-                string(APPEND incs " -I${HELIOS_RTL_DIR}/${d}")
-            endforeach()
-            # A parameter set goes through chparam on the top read with -defer: read without it,
-            # the top is elaborated with its defaults and hierarchy would rename the re-derived
-            # one, so synth_xilinx -top would not find it.
-            set(chparams "")
-            set(defer "")
-            foreach(p ${params})
-                string(REPLACE "=" " " pv "${p}")
-                string(APPEND chparams " -set ${pv}")
-            endforeach()
-            if(chparams)
-                set(chparams "; chparam${chparams} ${top}")
-                set(defer " -defer")
-            endif()
             foreach(family ${HELIOS_SYNTH_FAMILIES})
                 set(out "${HELIOS_SYNTH_DIR}/${family}")
                 file(MAKE_DIRECTORY "${out}")
@@ -250,7 +266,7 @@ function(helios_rtl_targets)
         DEPENDS ${rtl_files} ${HELIOS_ROOT}/scripts/rtl-style
         COMMENT "lint: RTL file headers"
         VERBATIM)
-    add_custom_target(lint DEPENDS ${stamps} ${stats_xc7} "${style_stamp}")
+    add_custom_target(lint DEPENDS ${stamps} "${style_stamp}")
     foreach(family ${HELIOS_SYNTH_FAMILIES})
         add_custom_target(synth_${family}
             COMMAND ${HELIOS_ROOT}/scripts/synth-report ${family} ${HELIOS_SYNTH_DIR}/${family}
