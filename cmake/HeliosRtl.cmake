@@ -17,6 +17,8 @@ set(HELIOS_RTL_DIR "${HELIOS_ROOT}/rtl")
 set(HELIOS_VLT "${HELIOS_ROOT}/rtl/lint.vlt")
 set(HELIOS_LINT_DIR "${CMAKE_BINARY_DIR}/lint")
 set(HELIOS_SYNTH_DIR "${CMAKE_BINARY_DIR}/synth")
+set(HELIOS_SYNTH_QUICK rgb565_to_gray CACHE STRING
+    "The variant make lint synthesizes (xc7) to check the resources report")
 set(HELIOS_SYNTH_FAMILIES xc7 xc4v xc3s)
 file(MAKE_DIRECTORY "${HELIOS_LINT_DIR}")
 
@@ -267,6 +269,18 @@ function(helios_rtl_targets)
         COMMENT "lint: RTL file headers"
         VERBATIM)
     add_custom_target(lint DEPENDS ${stamps} "${style_stamp}")
+    # make lint's check that the resources report is generated, parses and renders: one small
+    # core on xc7 (HELIOS_SYNTH_QUICK, seconds), not the whole list (the top takes tens of
+    # minutes); make synth runs them all.
+    list(FIND names "${HELIOS_SYNTH_QUICK}" quick)
+    if(quick LESS 0)
+        message(FATAL_ERROR "HELIOS_SYNTH_QUICK '${HELIOS_SYNTH_QUICK}' is not a synthesized variant")
+    endif()
+    file(WRITE "${HELIOS_SYNTH_DIR}/manifest-quick.txt.new"
+         "families|xc7\n${HELIOS_SYNTH_QUICK}|${HELIOS_SYNTH_QUICK}|\n")
+    configure_file("${HELIOS_SYNTH_DIR}/manifest-quick.txt.new"
+                   "${HELIOS_SYNTH_DIR}/manifest-quick.txt" COPYONLY)
+    add_custom_target(synth_quick DEPENDS "${HELIOS_SYNTH_DIR}/xc7/${HELIOS_SYNTH_QUICK}.stat")
     foreach(family ${HELIOS_SYNTH_FAMILIES})
         add_custom_target(synth_${family}
             COMMAND ${HELIOS_ROOT}/scripts/synth-report ${family} ${HELIOS_SYNTH_DIR}/${family}

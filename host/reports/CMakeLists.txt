@@ -50,16 +50,17 @@ add_test(NAME reports_simspeed COMMAND ${HELIOS_ROOT}/scripts/check-reports sims
     $<TARGET_FILE:bench_sim> $<TARGET_FILE:helios_report> ${HELIOS_DOCS_DIR})
 set_tests_properties(reports_profile reports_simspeed PROPERTIES LABELS reports)
 
-# make lint: the xc7 synthesis it runs, turned into a resources report and rendered into a copy of
-# docs/resources.md (the docs themselves change only with make synth).
+# make lint: one small core's xc7 synthesis (synth_quick), turned into a resources report and
+# rendered into a copy of docs/resources.md (the docs themselves change only with make synth).
 add_custom_target(lint_reports
     COMMAND helios_report resources --synth ${HELIOS_SYNTH_DIR} --families xc7
-            --manifest ${HELIOS_SYNTH_DIR}/manifest.txt --out ${HELIOS_REPORTS_DIR}/lint/resources.json
+            --manifest ${HELIOS_SYNTH_DIR}/manifest-quick.txt
+            --out ${HELIOS_REPORTS_DIR}/lint/resources.json
     COMMAND helios_report check --kind resources --in ${HELIOS_REPORTS_DIR}/lint/resources.json
     COMMAND ${CMAKE_COMMAND} -E copy ${HELIOS_DOCS_DIR}/resources.md
             ${HELIOS_REPORTS_DIR}/lint/resources.md
     COMMAND helios_report render --kind resources --in ${HELIOS_REPORTS_DIR}/lint/resources.json
             --page ${HELIOS_REPORTS_DIR}/lint/resources.md
     VERBATIM)
-add_dependencies(lint_reports synth_xc7 helios_report)
+add_dependencies(lint_reports synth_quick helios_report)
 add_dependencies(lint lint_reports)
