@@ -6,6 +6,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "helios/golden/rgb565.hpp"
 
@@ -75,15 +76,20 @@ cv::Mat rgb565_to_hsv(const std::vector<uint16_t>& rgb565, int width, int height
         throw std::invalid_argument(
             "helios::golden::rgb565_to_hsv: " + std::to_string(rgb565.size()) + " words for a " +
             std::to_string(width) + "x" + std::to_string(height) + " image");
-    cv::Mat out(height, width, CV_8UC3);
-    for (int y = 0; y < height; ++y) {
-        auto* row = out.ptr<cv::Vec3b>(y);
-        for (int x = 0; x < width; ++x) {
-            const Hsv p = rgb565_to_hsv(rgb565[static_cast<size_t>(y) * static_cast<size_t>(width) +
-                                               static_cast<size_t>(x)]);
-            row[x] = cv::Vec3b(p.h, p.s, p.v);
+    // A camera word has 65,536 values: the model of one word (rgb565_to_hsv(uint16_t)) is
+    // applied to each of them once per process, and an image is one look-up per pixel, ten
+    // times faster than its branches per pixel (docs/performance.md).
+    static const std::vector<cv::Vec3b> table = [] {
+        std::vector<cv::Vec3b> t(65536);
+        for (uint32_t w = 0; w < t.size(); ++w) {
+            const Hsv p = rgb565_to_hsv(static_cast<uint16_t>(w));
+            t[w] = cv::Vec3b(p.h, p.s, p.v);
         }
-    }
+        return t;
+    }();
+    cv::Mat out(height, width, CV_8UC3);
+    auto* dst = out.ptr<cv::Vec3b>(0);  // a fresh Mat is continuous
+    for (size_t i = 0; i < rgb565.size(); ++i) dst[i] = table[rgb565[i]];
     return out;
 }
 

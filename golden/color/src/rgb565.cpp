@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "helios/formats/color.hpp"
 
@@ -15,6 +16,29 @@ void check_size(size_t words, int width, int height, const char* what) {
         throw std::invalid_argument(
             std::string("helios::golden::") + what + ": " + std::to_string(words) +
             " words for a " + std::to_string(width) + "x" + std::to_string(height) + " image");
+    }
+}
+
+// The arithmetic of rgb565_to_gray(uint16_t) below, written out in unsigned 32-bit lanes for
+// the compiler to vectorise (test Rgb565.AllWordsMatchCvtColorRgb2Gray compares the two on every
+// word). Compiled three times like the template matcher's kernel; the loader picks the one the
+// CPU runs (32-bit lane multiplies need SSE4.1 or later).
+[[gnu::target_clones("arch=x86-64-v4", "avx2", "default")]] void gray_words(const uint16_t* src,
+                                                                            size_t n,
+                                                                            uint8_t* dst) {
+    using formats::color::Rgb565B;
+    using formats::color::Rgb565G;
+    using formats::color::Rgb565R;
+    for (size_t i = 0; i < n; ++i) {
+        const uint32_t w = src[i];
+        const uint32_t r5 = (w >> Rgb565R::lsb) & Rgb565R::max();
+        const uint32_t g6 = (w >> Rgb565G::lsb) & Rgb565G::max();
+        const uint32_t b5 = (w >> Rgb565B::lsb) & Rgb565B::max();
+        const uint32_t r = (r5 << 3) | (r5 >> 2), g = (g6 << 2) | (g6 >> 4);
+        const uint32_t b = (b5 << 3) | (b5 >> 2);
+        dst[i] = static_cast<uint8_t>(
+            (kGrayWeightR * r + kGrayWeightG * g + kGrayWeightB * b + (1u << (kGrayShift - 1))) >>
+            kGrayShift);
     }
 }
 
@@ -74,11 +98,7 @@ cv::Mat rgb565_to_rgb888(const std::vector<uint16_t>& rgb565, int width, int hei
 cv::Mat rgb565_to_gray(const std::vector<uint16_t>& rgb565, int width, int height) {
     check_size(rgb565.size(), width, height, "rgb565_to_gray");
     cv::Mat out(height, width, CV_8UC1);
-    for (int y = 0; y < height; ++y) {
-        uint8_t* row = out.ptr<uint8_t>(y);
-        for (int x = 0; x < width; ++x)
-            row[x] = rgb565_to_gray(rgb565[static_cast<size_t>(y) * width + x]);
-    }
+    gray_words(rgb565.data(), rgb565.size(), out.ptr<uint8_t>(0));  // a fresh Mat is continuous
     return out;
 }
 

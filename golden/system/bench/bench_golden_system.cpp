@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Wall-clock speed of the golden back end (docs/performance.md): the whole hover chain of a
-// 640x480 frame (device and main loop), and each stage alone.
+// 640x480 frame (device and main loop), each stage alone, and beside each stage the OpenCV
+// function doing the same work on one thread (the golden models' target: within 3x of it).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 
 #include "helios/formats/harris.hpp"
 #include "helios/golden/harris.hpp"
+#include "helios/golden/hsv.hpp"
 #include "helios/golden/rgb565.hpp"
 #include "helios/golden/streak.hpp"
 #include "helios/golden/system_device.hpp"
@@ -86,6 +89,41 @@ void BM_Rgb565ToGray640x480(benchmark::State& state) {
 }
 BENCHMARK(BM_Rgb565ToGray640x480)->Unit(benchmark::kMillisecond);
 
+// OpenCV's functions on one thread, as the golden models run.
+cv::Mat rgb565_mat(const std::vector<uint16_t>& px) {
+    return cv::Mat(480, 640, CV_8UC2, const_cast<uint16_t*>(px.data()));
+}
+
+void BM_OpenCvGray640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const cv::Mat src = rgb565_mat(sequence().rgb565[1]);
+    cv::Mat gray;
+    for (auto _ : state) {
+        cv::cvtColor(src, gray, cv::COLOR_BGR5652GRAY);
+        benchmark::DoNotOptimize(gray.data);
+    }
+}
+BENCHMARK(BM_OpenCvGray640x480)->Unit(benchmark::kMillisecond);
+
+void BM_Rgb565ToHsv640x480(benchmark::State& state) {
+    const Sequence& s = sequence();
+    for (auto _ : state) benchmark::DoNotOptimize(golden::rgb565_to_hsv(s.rgb565[1], 640, 480));
+}
+BENCHMARK(BM_Rgb565ToHsv640x480)->Unit(benchmark::kMillisecond);
+
+// RGB565 to 8-bit BGR, then to HSV: OpenCV has no direct RGB565 to HSV conversion.
+void BM_OpenCvHsv640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const cv::Mat src = rgb565_mat(sequence().rgb565[1]);
+    cv::Mat bgr, hsv;
+    for (auto _ : state) {
+        cv::cvtColor(src, bgr, cv::COLOR_BGR5652BGR);
+        cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+        benchmark::DoNotOptimize(hsv.data);
+    }
+}
+BENCHMARK(BM_OpenCvHsv640x480)->Unit(benchmark::kMillisecond);
+
 void BM_Harris640x480(benchmark::State& state) {
     const Sequence& s = sequence();
     for (auto _ : state) benchmark::DoNotOptimize(golden::harris(s.gray[1], {640, 480, 0, true}));
@@ -97,6 +135,19 @@ void BM_HarrisPlanes640x480(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(golden::harris_planes(s.gray[1]));
 }
 BENCHMARK(BM_HarrisPlanes640x480)->Unit(benchmark::kMillisecond);
+
+// The response alone (3x3 Sobel, 3x3 box, k = 0.04, in float): the golden model's run adds the
+// threshold, the non-maximum suppression and the feature words.
+void BM_OpenCvCornerHarris640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const cv::Mat& g = sequence().gray[1];
+    cv::Mat r;
+    for (auto _ : state) {
+        cv::cornerHarris(g, r, 3, 3, 0.04);
+        benchmark::DoNotOptimize(r.data);
+    }
+}
+BENCHMARK(BM_OpenCvCornerHarris640x480)->Unit(benchmark::kMillisecond);
 
 std::vector<golden::TmFeature> features_of(const cv::Mat& g) {
     std::vector<golden::TmFeature> f;
@@ -114,6 +165,32 @@ void BM_TemplateMatch640x480(benchmark::State& state) {
     state.counters["features"] = static_cast<double>(f.size());
 }
 BENCHMARK(BM_TemplateMatch640x480)->Unit(benchmark::kMillisecond);
+
+// The same searches with cv::matchTemplate (TM_SQDIFF, float) and cv::minMaxLoc: each
+// feature's 8x8 template (columns x-3 .. x+4, rows y-3 .. y+4) over the 64x32 area about it in
+// the next frame (docs/tm.md section 1), the area clamped into the image rather than cut, so
+// every feature costs the full 1,425 windows (an upper bound on the golden model's work).
+void BM_OpenCvMatchTemplate640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const Sequence& s = sequence();
+    const auto f = features_of(s.gray[0]);
+    cv::Mat res;
+    for (auto _ : state) {
+        for (const golden::TmFeature& p : f) {
+            const int tx = std::clamp(p.x - 3, 0, 640 - 8), ty = std::clamp(p.y - 3, 0, 480 - 8);
+            const int sx = std::clamp(p.x - 31, 0, 640 - 64),
+                      sy = std::clamp(p.y - 15, 0, 480 - 32);
+            cv::matchTemplate(s.gray[1](cv::Rect(sx, sy, 64, 32)),
+                              s.gray[0](cv::Rect(tx, ty, 8, 8)), res, cv::TM_SQDIFF);
+            double lo = 0;
+            cv::Point at;
+            cv::minMaxLoc(res, &lo, nullptr, &at);
+            benchmark::DoNotOptimize(lo);
+        }
+    }
+    state.counters["features"] = static_cast<double>(f.size());
+}
+BENCHMARK(BM_OpenCvMatchTemplate640x480)->Unit(benchmark::kMillisecond);
 
 void BM_TemplateMatchLiteral640x480(benchmark::State& state) {
     const Sequence& s = sequence();
