@@ -12,9 +12,11 @@ set_target_properties(helios_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 set(HELIOS_REPORTS_DIR "${CMAKE_BINARY_DIR}/reports")
 set(HELIOS_DOCS_DIR "${HELIOS_ROOT}/docs")
 
-# make synth: both families, resources.json, docs/resources.md.
+# make synth: both families, resources.json, docs/resources.md. The manifest also names xc3s
+# (FAMILY=xc3s make synth, the camera front end beside Table 2.1), which this target does not
+# synthesize.
 add_custom_target(synth
-    COMMAND helios_report resources --synth ${HELIOS_SYNTH_DIR}
+    COMMAND helios_report resources --synth ${HELIOS_SYNTH_DIR} --families xc7 xc4v
             --manifest ${HELIOS_SYNTH_DIR}/manifest.txt --out ${HELIOS_REPORTS_DIR}/resources.json
     COMMAND helios_report render --kind resources --in ${HELIOS_REPORTS_DIR}/resources.json
             --page ${HELIOS_DOCS_DIR}/resources.md
