@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     profile->add_option("--out", p.out, "output directory")->capture_default_str();
     profile->add_option("--repeats", p.repeats, "wall-clock runs (best is reported)")
         ->capture_default_str();
-    profile->add_flag("--quick", p.quick, "the camera-overlap runs on 400 features, P = 4 only");
+    profile->add_flag("--quick", p.quick, "the camera-overlap runs on 400 features, P = 3 only");
 
     helios::app::RunOptions r;
     CLI::App* run = app.add_subcommand(

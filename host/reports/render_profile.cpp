@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The generated regions of docs/performance.md: latency and throughput, simulation speed.
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -109,11 +110,15 @@ std::string render_profile(const json& p) {
                n(f.at("pairs")), fixed(f.at("frame_us_at_100mhz"), 1),
                fixed(f.at("fps_at_100mhz"), 1)});
     s += y.str();
+    long long max_p = 0;
+    for (const json& e : p.at("tm").at("pe_sweep"))
+        max_p = std::max(max_p, e.at("p").get<long long>());
     s += "\nPhysical limits (computed): one pixel per clock is " +
          fixed(p.at("limits").at("one_pixel_per_clock_fps_640x480"), 1) +
          " fps at 640x480 and 100 MHz; the thesis ran at " + n(th.at("fps")) +
-         " fps. Matching is bound by the one SRAM port: the P = 8 row above reads one word "
-         "every clock.\n";
+         " fps. Matching is bound by the one SRAM port: at P = " + grouped(max_p) +
+         ", the largest P of the sweep, the matcher asks for a word almost every clock, so more "
+         "PEs would not shorten its cycles per feature (docs/tm.md section 6).\n";
     return s;
 }
 
