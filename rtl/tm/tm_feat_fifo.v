@@ -135,6 +135,56 @@ module tm_feat_fifo #(
   assign head_y_o           = head[E_Y_LSB +: HARRIS_FEAT_Y_W];
   assign marker_lost_o      = marker_lost_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md), with any words at all on the input and any
+  // pops, by induction over every state (also with 255 markers owed, which no simulation
+  // reaches): every marker that arrives is written into the FIFO exactly once, at once or
+  // owed, unless 255 are already owed; no word is written ahead of an owed marker; an owed
+  // marker goes in as soon as the FIFO has a free entry; a feature is written only into the
+  // second-last free entry or an earlier one, so a marker always finds the last; no write is
+  // refused. That the FIFO hands its entries out
+  // in order is sync_fifo's; the simulations check every marker on the output.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk) f_past_valid <= 1'b1;
+  initial assume (rst);
+
+  // Markers arrived, written into the FIFO and truly lost since reset (modulo 2^10).
+  reg [9:0] f_in_q, f_entered_q, f_lost_q;
+  wire      f_write = push_feat || push_mark || push_owed;
+
+  always @(posedge clk) begin
+    if (rst) begin
+      f_in_q      <= 10'd0;
+      f_entered_q <= 10'd0;
+      f_lost_q    <= 10'd0;
+    end else begin
+      f_in_q      <= f_in_q + {9'd0, in_marker};
+      f_entered_q <= f_entered_q + {9'd0, push_mark || push_owed};
+      f_lost_q    <= f_lost_q + {9'd0, mark_lost};
+    end
+  end
+
+  always @(*) begin
+    if (f_past_valid && !rst) begin
+      assert (f_in_q == f_entered_q + {2'd0, owed_q} + f_lost_q);
+      if (mark_lost) assert (owed_q == OWED_MAX);
+      if (owing) assert (!push_feat && !push_mark);
+      if (owing && !full) assert (push_owed);
+      if (push_feat) assert (level < FEAT_ROOM);
+      if (f_write) assert (!full);
+      assert ((push_mark || push_owed) == (f_write && entry[E_MARK_LSB]));
+    end
+  end
+
+  always @(posedge clk) begin
+    if (f_past_valid && !$past(rst) && !rst) begin
+      // A marker that did not go in sets the flag, which only a clear takes down.
+      if ($past(in_marker && !push_mark)) assert (marker_lost_q);
+      if (!$past(err_clear_i) && $past(marker_lost_q)) assert (marker_lost_q);
+    end
+  end
+`endif
+
 endmodule
 
 `default_nettype wire
