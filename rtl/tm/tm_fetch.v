@@ -126,7 +126,9 @@ module tm_fetch #(
   reg [2:0]                     dptr_q, dptr_d;
   reg [4:0]                     row_q, row_d;
   reg [3:0]                     word_q, word_d;
-  reg [3:0]                     outst_q, outst_d;   // jobs handed out and not yet collected
+  // Jobs handed out and not yet collected: at most three per PE (tm_pe: a waiting job, and two
+  // scanning or in its result queue), 24 for P = 8, so five bits.
+  reg [4:0]                     outst_q, outst_d;
   reg [TM_MARKER_DROPPED_W-1:0] dropped_q, dropped_d;
   reg                           fifo_pop;
   reg                           mark_push;
@@ -178,7 +180,7 @@ module tm_fetch #(
             // The frame ends once every job of it has been collected, and never before its
             // search image has begun: a frame without features would otherwise announce the
             // next image's (empty) list before that image exists.
-            if (outst_q == 4'd0 && !out_full_i && tmpl_ready && srch_started) begin
+            if (outst_q == 5'd0 && !out_full_i && tmpl_ready && srch_started) begin
               mark_push = 1'b1;
               fifo_pop  = 1'b1;
               f_d       = f_next;
@@ -205,7 +207,7 @@ module tm_fetch #(
           dropped_d = dropped_q + 1'b1;
           state_d   = S_HEAD;
         end else if (rows_ready && free8[dptr_q]) begin
-          outst_d = outst_q + 4'd1;
+          outst_d = outst_q + 5'd1;
           row_d   = 5'd0;
           word_d  = 4'd0;
           state_d = S_TMPL;
@@ -248,7 +250,7 @@ module tm_fetch #(
       end
     endcase
 
-    if (coll_pop_i) outst_d = outst_d - 4'd1;
+    if (coll_pop_i) outst_d = outst_d - 5'd1;
   end
 
   always @(posedge clk) begin
@@ -256,7 +258,7 @@ module tm_fetch #(
       state_q   <= S_HEAD;
       f_q       <= 8'd0;
       dptr_q    <= 3'd0;
-      outst_q   <= 4'd0;
+      outst_q   <= 5'd0;
       dropped_q <= {TM_MARKER_DROPPED_W{1'b0}};
       row_q     <= 5'd0;
       word_q    <= 4'd0;
