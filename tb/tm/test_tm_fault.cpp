@@ -52,6 +52,15 @@ std::vector<TmFeature> features(int k) {
     return {{10 + k, 8}, {25, 12 - k % 2}, {40 - k, 15}, {52, 9 + k % 3}};
 }
 
+// 40 interior features, more than the 16-entry FIFO holds: into an empty FIFO that nothing
+// leaves, the first kFloodKept are kept (one entry is the marker's) and the other 25 lost.
+constexpr size_t kFloodKept = 15;
+std::vector<TmFeature> flood_features() {
+    std::vector<TmFeature> f;
+    for (int i = 0; i < 40; ++i) f.push_back({5 + i, 8 + i % 8});
+    return f;
+}
+
 void pulse_clear(Bench& b) {
     b.dut().err_clear_i = 1;
     b.sim().tick();
@@ -138,9 +147,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(TmMarkerLost, OwedMarkersKeepFramesAlignedWithImages) {
     Bench bench(StallConfig{}, 22, 1, FeatureRelease::Immediately);
     const std::vector<cv::Mat> img = sequence(6);
-    std::vector<TmFeature> flood;
-    for (int i = 0; i < 40; ++i) flood.push_back({5 + i, 8 + i % 8});
-    const std::vector<TmFeature> kept(flood.begin(), flood.begin() + 15);
+    const std::vector<TmFeature> flood = flood_features();
+    const std::vector<TmFeature> kept(flood.begin(), flood.begin() + kFloodKept);
     bench.push_image(img[0]);
     bench.push_features(flood);
     bench.expect(tm_match(img[0], img[1], kept));
@@ -167,6 +175,64 @@ TEST(TmMarkerLost, OwedMarkersKeepFramesAlignedWithImages) {
     EXPECT_EQ(bench.dut().frame_err_o, 0);
     pulse_clear(bench);
     EXPECT_EQ(bench.dut().marker_lost_o, 0);
+    EXPECT_EQ(bench.dut().overflow_count_o, 0u);
+}
+
+// A flood into a FIFO that holds nothing, while the frame's search image has not begun (so
+// nothing leaves it): exactly its first 15 features are kept and 25 counted, its marker goes in
+// (the entry kept for it), and the frames after it are bit-exact with no reset in between, the
+// count unchanged by them. A second flood later behaves the same: the first one left nothing
+// behind (issue 15; docs/tm.md section 4).
+TEST(TmFlood, EveryFloodCountedAndTheNextFramesExactWithoutReset) {
+    Bench bench(StallConfig{}, 24, 1, FeatureRelease::Immediately);
+    const std::vector<cv::Mat> img = sequence(6);
+    const std::vector<TmFeature> flood = flood_features();
+    const std::vector<TmFeature> kept(flood.begin(), flood.begin() + kFloodKept);
+    // Every feature word pushed so far is in (the feeder holds them until it releases them).
+    size_t words = 0;
+    const auto all_in = [&] {
+        return bench.sim().run_until(
+            [&] { return bench.features().sent() == words && bench.pixels().idle(); }, 100'000);
+    };
+    const auto markers_out = [&](size_t n) {
+        return bench.sim().run_until([&] { return bench.marker_cycles().size() >= n; }, 2'000'000);
+    };
+    // Frame 0 floods while image 1 has not begun.
+    bench.push_image(img[0]);
+    bench.push_features(flood);
+    words += flood.size() + 1;
+    bench.expect(tm_match(img[0], img[1], kept));
+    ASSERT_TRUE(all_in());
+    EXPECT_EQ(bench.dut().overflow_count_o, 25u);
+    EXPECT_EQ(bench.dut().marker_lost_o, 0) << "the kept entry took the marker";
+    for (int k = 1; k <= 3; ++k) bench.push_image(img[k]);
+    ASSERT_TRUE(markers_out(1)) << bench.summary();
+    // Frames 1 and 2, once the flood's list is out: every pair and marker exact.
+    for (int k = 1; k <= 2; ++k) {
+        bench.push_features(features(k));
+        words += features(k).size() + 1;
+        bench.expect(tm_match(img[k], img[k + 1], features(k)));
+    }
+    ASSERT_TRUE(markers_out(3)) << bench.summary();
+    EXPECT_EQ(bench.dut().overflow_count_o, 25u);
+    // Frame 3 floods the same way, image 4 held back until it is in.
+    bench.push_features(flood);
+    words += flood.size() + 1;
+    bench.expect(tm_match(img[3], img[4], kept));
+    ASSERT_TRUE(all_in());
+    EXPECT_EQ(bench.dut().overflow_count_o, 50u);
+    bench.push_image(img[4]);
+    bench.push_image(img[5]);
+    ASSERT_TRUE(markers_out(4)) << bench.summary();
+    bench.push_features(features(4));
+    bench.expect(tm_match(img[4], img[5], features(4)));
+    ASSERT_TRUE(bench.run(2'000'000)) << "hang: " << bench.summary();
+    HELIOS_EXPECT_BENCH(bench);
+    EXPECT_EQ(bench.dut().overflow_count_o, 50u);
+    EXPECT_EQ(bench.dut().marker_lost_o, 0);
+    EXPECT_EQ(bench.dut().frame_err_o, 0);
+    pulse_clear(bench);
+    EXPECT_EQ(bench.dut().overflow_o, 0);
     EXPECT_EQ(bench.dut().overflow_count_o, 0u);
 }
 

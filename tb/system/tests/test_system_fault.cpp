@@ -330,10 +330,15 @@ TEST(SystemOverflow, UartQueueFullLosesCountedBytesAndRecovers) {
 
 // A flood of features into the template matcher: a 128x96 noise frame without suppression gives
 // more features than its 8192-entry FIFO (helios_top's FEAT_FIFO_LOG2 = 13) holds while they
-// wait for the next image. Exactly the first 8191 are kept (one entry is the marker's), the rest
-// counted, and the list is the golden matcher's for those; after a soft reset the frames are
-// exact again.
-TEST(SystemOverflow, MatcherFeatureFloodCountedAndRecovers) {
+// wait for the next image. The FIFO holds nothing when they come and nothing leaves it before
+// image 1 begins, so exactly the first 8191 are kept (one entry is the marker's) and the other
+// 3216 counted, and the list is the golden matcher's for those (docs/tm.md section 4). Frame
+// 1's 57 features come while frame 0's drain; the matcher has made room for all of them by then
+// (deterministic cycles: none lost in this run). Every frame after the flood is then bit-exact,
+// with no reset and no clear in between: its pairs, its marker's counts and every status
+// register, the overflow count still the flood's; then ERR_CLEAR.TM takes the count down, and a
+// soft reset afterwards changes nothing either (issue 15, docs/robustness.md).
+TEST(SystemOverflow, MatcherFeatureFloodCountedAndTheNextFramesExact) {
     RtlDevice rtl;
     GoldenDevice golden;
     constexpr uint32_t kKept = (1u << 13) - 1;
@@ -351,35 +356,53 @@ TEST(SystemOverflow, MatcherFeatureFloodCountedAndRecovers) {
     const hs::HardwareFrame r0 = rtl.process(noise);
     EXPECT_EQ(r0.features, g0.features);
     ASSERT_GT(g0.features, kKept);
-    // Frame 1 with suppression: its features come while the FIFO is still nearly full of frame
-    // 0's, so some are lost.
+    const uint32_t lost0 = g0.features - kKept;
+    EXPECT_EQ(r0.status.tm_overflow, lost0) << "the features past the FIFO's 8191, counted";
+    // The noise floods the color path's streak FIFO as well (every pixel a run of its own): its
+    // losses are counted in CNT_STREAK_DROPPED, which no golden model has (docs/robustness.md).
+    const uint32_t streaks_lost = r0.status.streak_dropped;
+    EXPECT_GT(streaks_lost, 0u);
+    std::printf("frame 0: %u features, %u lost; %u streak words lost\n", g0.features,
+                r0.status.tm_overflow, streaks_lost);
     s.harris_nms = true;
     rtl.configure(s);
     golden.configure(s);
     const std::vector<uint16_t> next = scene(1, big);
     const hs::HardwareFrame g1 = golden.process(next);
     const hs::HardwareFrame r1 = rtl.process(next);
-    std::printf("frame 0: %u features, frame 1: %u, %u lost\n", g0.features, g1.features,
-                r1.status.tm_overflow);
-    // Frame 1's own features arrive while the matcher still drains frame 0's: some find room,
-    // the others are lost and counted with frame 0's excess.
-    ASSERT_GE(r1.status.tm_overflow, g0.features - kKept);
-    const uint32_t lost1 = r1.status.tm_overflow - (g0.features - kKept);
-    EXPECT_LT(lost1, g1.features);
-    EXPECT_EQ(rtl.read_reg(hr::kErrTm), 0u) << "its marker found room";
+    EXPECT_EQ(r1.features, g1.features);
+    EXPECT_EQ(r1.status.tm_overflow, lost0) << "frame 1's features all found room";
+    EXPECT_EQ(r1.status.streak_dropped, streaks_lost);
+    EXPECT_EQ(rtl.read_reg(hr::kErrTm), 0u) << "no marker had to wait";
     ASSERT_TRUE(r1.pairs && g1.pairs);
-    // The golden list of all features, cut to the pairs of the first 8191.
+    // The golden list of all features, cut to the pairs of the first 8191: pairs and dropped
+    // features of the kept ones add up to them.
     EXPECT_LT(r1.pairs->pairs.size(), g1.pairs->pairs.size());
+    EXPECT_EQ(r1.pairs->pairs.size() + r1.pairs->dropped, kKept);
     for (size_t i = 0; i < r1.pairs->pairs.size(); ++i)
         ASSERT_EQ(r1.pairs->pairs[i], g1.pairs->pairs[i]) << "pair " << i;
-    // After a flood of more than the FIFO holds, later frames that carry features still count
-    // losses the golden model does not have (docs/robustness.md, open findings); a soft reset
-    // restores exact operation: the next frames equal a golden back end built anew.
-    const std::vector<uint16_t> cut = scene(2, big);
+    // The next frames, straight on: everything the golden back end has, the count unchanged.
+    for (int k = 2; k <= 4; ++k) {
+        const std::vector<uint16_t> f = scene(k, big);
+        const hs::HardwareFrame g = golden.process(f);
+        const hs::HardwareFrame r = rtl.process(f);
+        hs::Status st = g.status;
+        st.tm_overflow = lost0;
+        st.streak_dropped = streaks_lost;
+        expect_same(g, r, true, st, "after the flood, frame " + std::to_string(k));
+    }
+    // ERR_CLEAR.TM and .STREAK take both counts down; then the status is the golden one's too.
+    rtl.write_reg(hr::kErrClear,
+                  static_cast<uint32_t>(hr::ErrClearTm::put(1) | hr::ErrClearStreak::put(1)));
+    EXPECT_EQ(rtl.read_reg(hr::kCntTmOverflow), 0u);
+    EXPECT_EQ(rtl.read_reg(hr::kCntStreakDropped), 0u);
+    lockstep(rtl, golden, 5, 5, "after ERR_CLEAR", big);
+    // A soft reset still restores the same: the next frames equal a golden back end built anew.
+    const std::vector<uint16_t> cut = scene(6, big);
     rtl.abort_frame(cut, cut.size() / 2);
     GoldenDevice fresh;
     fresh.configure(s);
-    lockstep(rtl, fresh, 3, 5, "after the soft reset", big);
+    lockstep(rtl, fresh, 7, 8, "after the soft reset", big);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <span>
 #include <string>
 #include <vector>
@@ -161,3 +162,16 @@ private:
 };
 
 }  // namespace helios::tb::system
+
+namespace helios::sw::system {
+
+// GoogleTest's printer for a failed status comparison: each register by name, not the struct's
+// bytes (in which a streak drop count once passed for a matcher overflow).
+inline void PrintTo(const Status& s, std::ostream* os) {
+    *os << "{harris_frame_err " << unsigned{s.harris_frame_err} << ", tm_frame_err "
+        << unsigned{s.tm_frame_err} << ", streak_frame_err " << unsigned{s.streak_frame_err}
+        << ", tm_overflow " << s.tm_overflow << ", streak_dropped " << s.streak_dropped
+        << ", top_err " << s.top_err << ", camera_err " << s.camera_err << "}";
+}
+
+}  // namespace helios::sw::system
