@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "helios/formats/framing.hpp"
 #include "helios/golden/camera.hpp"
 #include "helios/golden/camera_stream.hpp"
+#include "helios/tb/clear_race.hpp"
 #include "helios/tb/gtest_support.hpp"
 
 namespace {
@@ -312,6 +314,26 @@ TEST(DemosaicErrors, EachFlagAndClear) {
         pulse_err_clear(b.sim());
         EXPECT_EQ(b.dut().frame_err_o, 0);
     }
+}
+
+// A clear at the edge that raises a flag leaves it set (docs/framing.md section 2): a short line,
+// cleared exactly when its error is raised.
+TEST(DemosaicErrors, ClearInTheCycleOfANewErrorKeepsTheNewOne) {
+    const cv::Mat raw = images::noise(17, 9, 10, 77);
+    using B = DemosaicBench<Vcamera_demosaic_17x9>;
+    const auto race = clear_on_the_raising_edge(
+        [&] {
+            auto b = std::make_unique<B>(17, 9, 10);
+            b->add_settings({17, 9, P::kRggb});
+            for (int i = 0; i < 17 * 9; ++i)
+                b->push_beat(
+                    {images::raw_value(raw, i % 17, i / 17), (i % 17) == 16 || i == 60, i == 0});
+            return b;
+        },
+        [](B& b) { return uint64_t{b.dut().frame_err_o}; }, 10000);
+    ASSERT_TRUE(race.has_value());
+    EXPECT_EQ(race->raised, hfr::kErrEolEarly);
+    EXPECT_EQ(race->after_clear, race->raised) << "edge " << race->edge;
 }
 
 // Different random power-up states give the same, correct output: reset covers the control.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "helios/formats/framing.hpp"
 #include "helios/golden/camera.hpp"
 #include "helios/golden/camera_stream.hpp"
+#include "helios/tb/clear_race.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "sensor_model.hpp"
 
@@ -289,6 +291,31 @@ TEST(SensorErrors, ClearResetsFlagsAndCountsButNotFrames) {
     EXPECT_EQ(b.dut().bad_frames_o, 0);
     EXPECT_EQ(b.dut().bad_lines_o, 0);
     EXPECT_EQ(b.dut().frames_o, 1);
+}
+
+// A clear at the edge that raises a flag leaves it set, and the bad frame of that edge counted
+// (docs/framing.md section 2): a long line, cleared exactly when its error is raised.
+TEST(SensorErrors, ClearInTheCycleOfANewErrorKeepsTheNewOne) {
+    const SensorTiming t{SensorTiming::kMinHblank, SensorTiming::kMinVblankRows};
+    using B = Bench<Vcamera_sensor_if>;
+    const auto race = clear_on_the_raising_edge(
+        [&] {
+            auto b = std::make_unique<B>(SensorClock{1, 1}, StallConfig{}, 1, Size{16, 8},
+                                         apply_size<Vcamera_sensor_if>);
+            b->push(blanking_samples(8), {16, 8});
+            b->push(
+                sensor_samples({images::noise(16, 8, 10, 2), SensorFault::kLongLine, 2, 3}, t, 2),
+                {16, 8});
+            return b;
+        },
+        [](B& b) {
+            return uint64_t{b.dut().frame_err_o} | uint64_t{b.dut().bad_frames_o} << 8 |
+                   uint64_t{b.dut().bad_lines_o} << 24;
+        },
+        100000);
+    ASSERT_TRUE(race.has_value());
+    EXPECT_NE(race->raised & 0xff, 0u);
+    EXPECT_EQ(race->after_clear, race->raised) << "edge " << race->edge;
 }
 
 }  // namespace

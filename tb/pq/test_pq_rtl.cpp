@@ -3,6 +3,7 @@
 // bad streams, all stall modes; exact cycle counts.
 #include <cstdint>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "Vpq_core_n4.h"
 #include "helios/golden/pq.hpp"
 #include "helios/golden/pq_stream.hpp"
+#include "helios/tb/clear_race.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "pq_bench.hpp"
 #include "pq_streams.hpp"
@@ -20,6 +22,7 @@
 namespace {
 
 namespace hg = helios::golden;
+using helios::tb::clear_on_the_raising_edge;
 using helios::tb::PqBench;
 using helios::tb::PqCase;
 using helios::tb::PqTiming;
@@ -360,6 +363,22 @@ TEST(PqErrors, EachFlagAndClear) {
         bench.sim().tick();
         EXPECT_EQ(bench.dut().frame_err_o, 0);
     }
+}
+
+// A clear at the edge that raises a flag leaves it set (docs/framing.md section 2): a list with
+// no tuser, cleared exactly when its error is raised.
+TEST(PqErrors, ClearInTheCycleOfANewErrorKeepsTheNewOne) {
+    const uint64_t a = kCfg.layout().pack({5, 1, 1});
+    const auto race = clear_on_the_raising_edge(
+        [&] {
+            auto b = std::make_unique<Bench>(kCfg);
+            b->push_words({{a, false, false}, {1, true, false}}, std::vector<uint64_t>(4, 3));
+            return b;
+        },
+        [](Bench& b) { return uint64_t{b.dut().frame_err_o}; }, 1000);
+    ASSERT_TRUE(race.has_value());
+    EXPECT_EQ(race->raised, hg::kPqErrNoUser);
+    EXPECT_EQ(race->after_clear, race->raised) << "edge " << race->edge;
 }
 
 // Different random power-up states give the same, correct output: reset covers every piece
