@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # Shared blocks. axis_fifo is the harness's self-test target.
 helios_core(axis_fifo DIRS common MODEL Vaxis_fifo)
+# The widest loss a cycle (2^23 - 1 words) takes the 24-bit count to its limit in three cycles:
+# the saturation no core's flood gets near (tests OverflowCounter.* in tb/harness).
+helios_core(overflow_counter DIRS common MODEL Voverflow_counter_w23 PARAMS LOST_W=23)
 
 # The stream-rule proofs (scripts/formal, docs/robustness.md): one ctest per job, seconds each.
 execute_process(COMMAND ${PROJECT_SOURCE_DIR}/scripts/formal --list

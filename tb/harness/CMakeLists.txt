@@ -33,7 +33,8 @@ add_library(helios_tb_gtest INTERFACE)
 target_link_libraries(helios_tb_gtest INTERFACE helios_tb GTest::gtest GTest::gtest_main)
 
 add_executable(test_harness tests/test_harness.cpp)
-target_link_libraries(test_harness PRIVATE helios_tb_gtest helios_model_Vaxis_fifo)
+target_link_libraries(test_harness PRIVATE helios_tb_gtest helios_model_Vaxis_fifo
+    helios_model_Voverflow_counter_w23)
 # NO_PRETTY_VALUES keeps ctest names equal to gtest names ("Modes/Suite.Test/Both"), which is
 # what the rerun hint printed on failure matches.
 gtest_discover_tests(test_harness NO_PRETTY_VALUES PROPERTIES LABELS harness)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Self-tests of the co-simulation harness, run against the axis_fifo model.
+// Self-tests of the co-simulation harness, run against the axis_fifo model, and overflow_counter.
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "Vaxis_fifo.h"
+#include "Voverflow_counter_w23.h"
 #include "gtkwave/fstapi.h"
+#include "helios/formats/framing.hpp"
 #include "helios/tb/axis.hpp"
 #include "helios/tb/bench.hpp"
 #include "helios/tb/cycles.hpp"
@@ -1068,6 +1070,57 @@ TEST(Trace, ConfigFromEnv) {
         EnvGuard f("HELIOS_TRACE_FROM", "soon");
         EXPECT_THROW(TraceConfig::from_env(), std::invalid_argument);
     }
+}
+
+// rtl/common/overflow_counter.v (docs/framing.md section 4) with LOST_W = 23: three cycles of the
+// widest loss take the count to kOverflowCountMax, where no core's flood ever gets.
+using OverflowCounter = Sim<Voverflow_counter_w23>;
+constexpr uint32_t kWidestLoss = (uint32_t{1} << 23) - 1;
+
+TEST(OverflowCounter, SaturatesAtItsLimitAndStaysThere) {
+    OverflowCounter s;
+    s->clear_i = 0;
+    s->lost_i = 0;
+    s.reset();
+    ASSERT_EQ(s->count_o, 0u);
+    ASSERT_EQ(s->overflow_o, 0);
+    // 2 * (2^23 - 1) = 2^24 - 2: one below the limit, then exactly at it, then past it.
+    s->lost_i = kWidestLoss;
+    s.tick();
+    s.tick();
+    EXPECT_EQ(s->count_o, formats::framing::kOverflowCountMax - 1);
+    s->lost_i = 1;
+    s.tick();
+    EXPECT_EQ(s->count_o, formats::framing::kOverflowCountMax);
+    s->lost_i = kWidestLoss;
+    for (int i = 0; i < 4; ++i) {
+        s.tick();
+        EXPECT_EQ(s->count_o, formats::framing::kOverflowCountMax) << "cycle " << i;
+        EXPECT_EQ(s->overflow_o, 1);
+    }
+    s->lost_i = 0;
+    s.tick();
+    EXPECT_EQ(s->count_o, formats::framing::kOverflowCountMax);
+}
+
+TEST(OverflowCounter, ClearInTheCycleOfALossKeepsThatLoss) {
+    OverflowCounter s;
+    s->clear_i = 0;
+    s->lost_i = 5;
+    s.reset();
+    s.tick();
+    ASSERT_EQ(s->count_o, 5u);
+    // The new loss wins over the clear of its cycle (docs/framing.md section 4).
+    s->clear_i = 1;
+    s->lost_i = 3;
+    s.tick();
+    EXPECT_EQ(s->count_o, 3u);
+    EXPECT_EQ(s->overflow_o, 1);
+    // A clear alone empties it.
+    s->lost_i = 0;
+    s.tick();
+    EXPECT_EQ(s->count_o, 0u);
+    EXPECT_EQ(s->overflow_o, 0);
 }
 
 }  // namespace
