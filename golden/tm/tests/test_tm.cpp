@@ -105,6 +105,35 @@ TEST(TmGolden, KnownTranslationOnNoise) {
     }
 }
 
+// Section 1's rounding of the predicted offset, half up, on exact halves: 0.25 x 2 = 0.5 -> 1 and
+// -0.25 x 6 = -1.5 -> -1 (a floor would give 0 and -2).
+TEST(TmGolden, PredictedOffsetRoundsHalfUp) {
+    TmConfig cfg;
+    cfg.pred_a = 1 << 14;  // 0.25 in Q0.16
+    EXPECT_EQ(tm_offset({2, 0}, cfg).dx, 1);
+    EXPECT_EQ(tm_offset({0, 2}, cfg).dy, 1);
+    cfg.pred_a = -(1 << 14);
+    EXPECT_EQ(tm_offset({6, 0}, cfg).dx, -1);
+    EXPECT_EQ(tm_offset({0, 6}, cfg).dy, -1);
+}
+
+// Section 2's tie-break, which agreement with the RTL alone cannot pin (the same slip in both
+// would pass): on flat images every window has SSD 0 and the first in raster order wins. For
+// (100, 50) the area is sx0 = 68, sy0 = 35 with u, v from 0 (TmGolden.AreaGeometryByHand), so
+// the match is at (68 + 0 + 3, 35 + 0 + 3).
+TEST(TmGolden, EqualSsdGoesToTheFirstWindowInRasterOrder) {
+    const cv::Mat flat(120, 160, CV_8UC1, cv::Scalar(90));
+    for (bool fast : {false, true}) {
+        SCOPED_TRACE(fast ? "fast" : "literal");
+        const TmFrame r =
+            fast ? tm_match(flat, flat, {{100, 50}}) : tm_match_literal(flat, flat, {{100, 50}});
+        ASSERT_EQ(r.pairs.size(), 1u);
+        EXPECT_EQ(r.pairs[0].x2, 71u);
+        EXPECT_EQ(r.pairs[0].y2, 38u);
+        EXPECT_EQ(r.pairs[0].ssd, 0u);
+    }
+}
+
 TEST(TmGolden, BordersDropOrClamp) {
     const cv::Mat a = noise(61, 23, 3);
     std::vector<TmFeature> f;

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "helios/sw/estimation/ransac.hpp"
@@ -152,6 +153,57 @@ TEST(Ransac, SameSeedSameResult) {
     EXPECT_EQ(a.iterations, b.iterations);
     EXPECT_EQ(a.estimate->theta, b.estimate->theta);
     EXPECT_EQ(a.estimate->tx, b.estimate->tx);
+}
+
+// Exact coordinates, so the threshold itself is reached without rounding: eight pairs of the
+// identity spread over 300 px, then three displaced by exactly the 2 px threshold.
+std::vector<PointPair> identity_and_three_at_the_threshold() {
+    std::vector<PointPair> pairs;
+    for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+             {0, 0}, {100, 0}, {200, 0}, {0, 100}, {100, 100}, {200, 100}, {0, 200}, {200, 200}})
+        pairs.push_back({x, y, x, y});
+    pairs.push_back({100, 200, 102, 200});
+    pairs.push_back({300, 50, 300, 48});
+    pairs.push_back({50, 300, 48, 300});
+    return pairs;
+}
+
+TEST(Ransac, PairAtExactlyTheThresholdVotesAndIsAnInlier) {
+    RansacConfig cfg;
+    cfg.mode = IterationMode::kFixed;
+    cfg.iterations = 300;
+    cfg.refine_lsq = false;  // the inliers of the winning hypothesis itself
+    const auto r = estimate_similarity_ransac(identity_and_three_at_the_threshold(), cfg);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.two_point.theta, 0.0);
+    EXPECT_EQ(r.two_point.scale, 1.0);
+    EXPECT_EQ(r.votes, 11u) << "|S(p) - p'| <= inlier_threshold votes (docs/estimation.md)";
+    EXPECT_EQ(r.inliers.size(), 11u);
+}
+
+// Every pair votes for every hypothesis (a 100 px threshold), so all votes are equal and the
+// smaller sum of squared distances must decide: the hypothesis of two exact pairs (sum 2, from the
+// two 1 px pairs), not one through a displaced pair.
+TEST(Ransac, EqualVotesGoToTheSmallerSquaredDistanceSum) {
+    std::vector<PointPair> pairs;
+    for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+             {0, 0}, {100, 0}, {200, 0}, {0, 100}, {100, 100}, {200, 100}, {0, 200}, {200, 200}})
+        pairs.push_back({x, y, x, y});
+    pairs.push_back({300, 300, 301, 300});
+    pairs.push_back({150, 50, 150, 51});
+    RansacConfig cfg;
+    cfg.inlier_threshold = 100.0;
+    cfg.mode = IterationMode::kFixed;
+    cfg.iterations = 300;
+    cfg.refine_lsq = false;
+    const auto r = estimate_similarity_ransac(pairs, cfg);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.votes, 10u);
+    EXPECT_LT(r.best_pair[1], 8u) << "the winning sample holds a displaced pair";
+    EXPECT_EQ(r.two_point.theta, 0.0);
+    EXPECT_EQ(r.two_point.scale, 1.0);
+    EXPECT_EQ(r.two_point.tx, 0.0);
+    EXPECT_EQ(r.two_point.ty, 0.0);
 }
 
 TEST(RansacDegenerate, NoPairsOrOnePair) {

@@ -62,6 +62,39 @@ TEST(Sort, LimitIsSaturatedAtTheFloor) {
     }
 }
 
+// The limit's value and a measurement exactly on it (inside: the gate is strictly greater), on
+// positions whose sample stdev is exact, so no random seed has to land near the limit.
+TEST(Sort, LimitIsNSigmaSampleStdevAndTheLimitItselfIsInside) {
+    SortConfig cfg;
+    cfg.min_history = 2;
+    cfg.floor_px = 1.0;
+    {
+        // Radial: (0, 0), (2, 2): mean (1, 1), (vx + vy) / (n - 1) = 4, limit 3 * 2 = 6.
+        SortGate g(cfg);
+        g.record({0, 0});
+        g.record({2, 2});
+        const auto v = g.classify({7, 1});
+        EXPECT_EQ(v.limit.x, 6.0);
+        EXPECT_EQ(v.limit.y, 6.0);
+        EXPECT_FALSE(v.outlier);
+        EXPECT_FALSE(g.classify({1, -5}).outlier);
+        EXPECT_TRUE(g.classify({7.000001, 1}).outlier);
+    }
+    {
+        // Per axis: x = y = 0, 2, 4: mean 2, vx / (n - 1) = 4, limit 6 on each axis.
+        cfg.metric = SortMetric::kPerAxis;
+        SortGate g(cfg);
+        for (double p : {0.0, 2.0, 4.0}) g.record({p, p});
+        const auto v = g.classify({8, 2});
+        EXPECT_EQ(v.limit.x, 6.0);
+        EXPECT_EQ(v.limit.y, 6.0);
+        EXPECT_FALSE(v.outlier);
+        EXPECT_FALSE(g.classify({-4, 8}).outlier);
+        EXPECT_TRUE(g.classify({8.000001, 2}).outlier);
+        EXPECT_TRUE(g.classify({2, -4.000001}).outlier);
+    }
+}
+
 TEST(Sort, RadialMetricDoesNotFlagATurningDot) {
     // A dot going round a circle with 0.5 px of centroid noise. Where one axis turns round, its
     // 20 values hardly spread, the per-axis limit drops to the floor, and curvature plus noise
