@@ -69,3 +69,7 @@ add_subdirectory(golden)
 add_subdirectory(tb)
 add_subdirectory(sw)
 add_subdirectory(host)
+
+# make mutate's catalogue still applies to the code: every original text occurs exactly once.
+add_test(NAME mutate_catalogue COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mutate check)
+set_tests_properties(mutate_catalogue PROPERTIES LABELS mutate)

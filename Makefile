@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # What users type: make, make test, make run, make lint, make synth, make profile, make coverage,
-# make format, make formal, make sanitize, make fuzz.
+# make format, make formal, make sanitize, make fuzz, make mutate.
 # Every target installs missing Debian packages first (scripts/install-deps says which).
 
 BUILD  ?= build
@@ -8,7 +8,7 @@ JOBS   ?= 2
 FAMILY ?= xc7
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test lint synth run profile coverage format format-check formal sanitize fuzz clean
+.PHONY: all deps configure build test lint synth run profile coverage format format-check formal sanitize fuzz mutate clean
 
 all: build
 
@@ -89,6 +89,12 @@ fuzz: deps
 	    { tail -n 40 $(FUZZ_BUILD)/$$t.log; echo "fuzz: $$t failed"; exit 1; }; \
 	  grep -E "^stat::(number_of_executed_units|new_units_added)" $(FUZZ_BUILD)/$$t.log; \
 	done
+
+# Mutation testing (docs/robustness.md): each row of scripts/mutations.toml applied alone to a
+# copy of the tree in MUTATE_DIR, its targets rebuilt and its tests run; caught/survived per
+# mutation and the score per area in build/reports/mutate.json. MUTATE_ONLY=id,id reruns some.
+mutate: deps
+	JOBS=$(JOBS) scripts/mutate
 
 # Cycles per core and for the top, simulation speed (Verilator bare, harness, FST; Icarus):
 # build/reports/profile.json, simspeed.json and docs/performance.md.
