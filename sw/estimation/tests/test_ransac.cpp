@@ -155,13 +155,19 @@ TEST(Ransac, SameSeedSameResult) {
     EXPECT_EQ(a.estimate->tx, b.estimate->tx);
 }
 
-// Exact coordinates, so the threshold itself is reached without rounding: eight pairs of the
-// identity spread over 300 px, then three displaced by exactly the 2 px threshold.
-std::vector<PointPair> identity_and_three_at_the_threshold() {
+// Exact coordinates, so a threshold or a tie is reached without rounding: eight pairs of the
+// identity spread over 200 px (the two-point solution of any two of them is exactly the identity).
+std::vector<PointPair> exact_identity_pairs() {
     std::vector<PointPair> pairs;
     for (const auto& [x, y] : std::vector<std::pair<double, double>>{
              {0, 0}, {100, 0}, {200, 0}, {0, 100}, {100, 100}, {200, 100}, {0, 200}, {200, 200}})
         pairs.push_back({x, y, x, y});
+    return pairs;
+}
+
+// Then three displaced by exactly the 2 px threshold.
+std::vector<PointPair> identity_and_three_at_the_threshold() {
+    std::vector<PointPair> pairs = exact_identity_pairs();
     pairs.push_back({100, 200, 102, 200});
     pairs.push_back({300, 50, 300, 48});
     pairs.push_back({50, 300, 48, 300});
@@ -185,10 +191,7 @@ TEST(Ransac, PairAtExactlyTheThresholdVotesAndIsAnInlier) {
 // smaller sum of squared distances must decide: the hypothesis of two exact pairs (sum 2, from the
 // two 1 px pairs), not one through a displaced pair.
 TEST(Ransac, EqualVotesGoToTheSmallerSquaredDistanceSum) {
-    std::vector<PointPair> pairs;
-    for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-             {0, 0}, {100, 0}, {200, 0}, {0, 100}, {100, 100}, {200, 100}, {0, 200}, {200, 200}})
-        pairs.push_back({x, y, x, y});
+    std::vector<PointPair> pairs = exact_identity_pairs();
     pairs.push_back({300, 300, 301, 300});
     pairs.push_back({150, 50, 150, 51});
     RansacConfig cfg;
