@@ -47,6 +47,16 @@ TEST(Target, NotValidUntilBothDotsAreSeen) {
     EXPECT_TRUE(t.reference());
 }
 
+// min_mass is the lightest component that counts as found: one of exactly min_mass is a dot, one
+// a pixel lighter is noise.
+TEST(Target, ComponentOfExactlyTheMinimumMassIsADot) {
+    TargetConfig cfg;
+    cfg.min_mass = 20;
+    TargetTracker light(cfg), exact(cfg);
+    EXPECT_FALSE(light.step(dot({300, 200}), dot({340, 200}, 19)).valid);
+    EXPECT_TRUE(exact.step(dot({300, 200}), dot({340, 200}, 20)).valid);
+}
+
 TEST(Target, FollowsASlowTurnAndApproach) {
     // The target turns 90 degrees and grows 1.5x over 300 frames about its own midpoint.
     TargetTracker t;
