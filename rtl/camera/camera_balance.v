@@ -128,6 +128,16 @@ module camera_balance #(
   assign m_axis_tlast  = s2_last_q;
   assign m_axis_tuser  = s2_user_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with free inputs: the output beat is held,
+  // unchanged, until taken, and every input beat, tlast and tuser comes out exactly once.
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_AXIS_PIPE({s2_valid_q, s1_valid_q},
+                          {s2_last_q, s1_last_q},
+                          {s2_user_q, s1_user_q})
+`endif
+
 endmodule
 
 `default_nettype wire

@@ -74,6 +74,14 @@ module camera_rgb565 #(
   assign m_axis_tlast  = last_q;
   assign m_axis_tuser  = user_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with free inputs: the output beat is held,
+  // unchanged, until taken, and every input beat, tlast and tuser comes out exactly once.
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_AXIS_PIPE(valid_q, last_q, user_q)
+`endif
+
 endmodule
 
 `default_nettype wire

@@ -130,6 +130,14 @@ module hsv_threshold #(
   assign m_axis_tlast  = out_last_q;
   assign m_axis_tuser  = out_user_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with free inputs: the output beat is held,
+  // unchanged, until taken, and every input beat, tlast and tuser comes out exactly once.
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_AXIS_PIPE(out_valid_q, out_last_q, out_user_q)
+`endif
+
 endmodule
 
 `default_nettype wire

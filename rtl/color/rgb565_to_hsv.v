@@ -226,6 +226,16 @@ module rgb565_to_hsv (
   assign m_axis_tlast  = s5_last_q;
   assign m_axis_tuser  = s5_user_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with free inputs: the output beat is held,
+  // unchanged, until taken, and every input beat, tlast and tuser comes out exactly once.
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_AXIS_PIPE({s5_valid_q, s4_valid_q, s3_valid_q, s2_valid_q, s1_valid_q},
+                          {s5_last_q, s4_last_q, s3_last_q, s2_last_q, s1_last_q},
+                          {s5_user_q, s4_user_q, s3_user_q, s2_user_q, s1_user_q})
+`endif
+
 endmodule
 
 `default_nettype wire
