@@ -377,6 +377,30 @@ module streak_finder #(
   assign m_axis_tlast  = out_last_q;
   assign m_axis_tuser  = out_user_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with free inputs: s_axis_tready is 1, the
+  // output beat is held, unchanged, until taken, the event FIFO is never pushed full or popped
+  // empty, and the flags stay set until cleared (the framer's and the overflow counter's own
+  // proofs run with them), and a frame end (a frame's last pixel or a cut) is lost only with
+  // the FIFO full (counted in overflow_o). BMC only (FORMAL_BMC): every frame end that enters
+  // the FIFO gives exactly one end-of-frame word, and none is owed once the FIFO and the output
+  // register are empty.
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_AXIS_HELD(m_axis_tvalid, m_axis_tready, {m_axis_tuser, m_axis_tlast, m_axis_tdata})
+  `HELIOS_FORMAL_NO_PUSH_FULL(ev_push, ev_full)
+  `HELIOS_FORMAL_NO_POP_EMPTY(ev_pop, ev_empty)
+  `HELIOS_FORMAL_STICKY({overflow_o, frame_err_o}, err_clear_i)
+  always @(*) begin
+    assert (s_axis_tready);
+    if (f_past_valid && !rst && ev_want && !ev_push) assert (ev_level == LEVEL_FULL || !ev_eof);
+  end
+`ifdef FORMAL_BMC
+  `HELIOS_FORMAL_MARKERS(f_ends, ev_push && ev_eof, m_axis_tvalid && m_axis_tready && m_axis_tlast,
+                         ev_empty && !out_valid_q)
+`endif
+`endif
+
 endmodule
 
 `default_nettype wire
