@@ -2,14 +2,15 @@
 # Shared blocks. axis_fifo is the harness's self-test target.
 helios_core(axis_fifo DIRS common MODEL Vaxis_fifo)
 
-# The stream-rule proofs (scripts/formal, docs/robustness.md): one ctest per job, seconds each;
-# FORMAL_QUICK runs the BMC-only jobs shallow (`make formal` runs them at their full depth).
+# The stream-rule proofs (scripts/formal, docs/robustness.md): one ctest per job, seconds each
+# (the two streak_finder jobs: minutes);
+# FORMAL_QUICK runs the BMC of those with a depth of their own shallow (`make formal`: full depth).
 execute_process(COMMAND ${PROJECT_SOURCE_DIR}/scripts/formal --list
     OUTPUT_VARIABLE helios_formal_jobs OUTPUT_STRIP_TRAILING_WHITESPACE)
 string(REPLACE "\n" ";" helios_formal_jobs "${helios_formal_jobs}")
 foreach(job IN LISTS helios_formal_jobs)
     add_test(NAME formal.${job} COMMAND ${PROJECT_SOURCE_DIR}/scripts/formal ${job})
-    set_tests_properties(formal.${job} PROPERTIES LABELS formal TIMEOUT 300
+    set_tests_properties(formal.${job} PROPERTIES LABELS formal TIMEOUT 600
         ENVIRONMENT "FORMAL_DIR=${PROJECT_BINARY_DIR}/formal;FORMAL_QUICK=1")
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/formal)
