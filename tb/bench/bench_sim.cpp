@@ -92,13 +92,15 @@ void rate(benchmark::State& state, uint64_t cycles) {
 void harness_harris(benchmark::State& state, bool trace) {
     const cv::Mat g = photo_gray();
     uint64_t cycles = 0;
+    std::unique_ptr<tb::HarrisBench<Vharris_core>> b;
     for (auto _ : state) {
         state.PauseTiming();
-        tb::HarrisBench<Vharris_core> b;
-        if (trace) b.sim().open_trace(trace_path("harris").string());
-        b.push_frame(g, {640, 480, 0, true});
+        b.reset();  // the last run's bench, its predictions and its trace: not timed either
+        b = std::make_unique<tb::HarrisBench<Vharris_core>>();
+        if (trace) b->sim().open_trace(trace_path("harris").string());
+        b->push_frame(g, {640, 480, 0, true});
         state.ResumeTiming();
-        finish(state, b, "harris_core", cycles);
+        finish(state, *b, "harris_core", cycles);
     }
     rate(state, cycles);
     if (trace) fs::remove(trace_path("harris"));
@@ -107,18 +109,15 @@ void harness_harris(benchmark::State& state, bool trace) {
 void harness_gray(benchmark::State& state, bool trace) {
     const std::vector<uint16_t> px = photo_rgb565();
     uint64_t cycles = 0;
+    std::unique_ptr<tb::GrayBench> b;
     for (auto _ : state) {
         state.PauseTiming();
-        tb::GrayBench b;
-        if (trace) b.sim().open_trace(trace_path("gray").string());
-        b.push(px, 640, 480);
+        b.reset();
+        b = std::make_unique<tb::GrayBench>();
+        if (trace) b->sim().open_trace(trace_path("gray").string());
+        b->push(px, 640, 480);
         state.ResumeTiming();
-        const uint64_t c0 = b.sim().cycle();
-        if (!b.run(2'000'000) || !b.scoreboard().passed()) {
-            state.SkipWithError("rgb565_to_gray mismatch");
-            break;
-        }
-        cycles += b.sim().cycle() - c0;
+        finish(state, *b, "rgb565_to_gray", cycles);
     }
     rate(state, cycles);
     if (trace) fs::remove(trace_path("gray"));
@@ -127,13 +126,15 @@ void harness_gray(benchmark::State& state, bool trace) {
 void harness_color(benchmark::State& state, bool trace) {
     const std::vector<uint16_t> px = photo_rgb565();
     uint64_t cycles = 0;
+    std::unique_ptr<tb::color::ColorPathBench> b;
     for (auto _ : state) {
         state.PauseTiming();
-        tb::color::ColorPathBench b({}, 4);
-        if (trace) b.sim().open_trace(trace_path("color").string());
-        b.push_frame({px, 640, 480}, helios::color_scenes::thesis_bounds());
+        b.reset();
+        b = std::make_unique<tb::color::ColorPathBench>(tb::StallConfig{}, 4);
+        if (trace) b->sim().open_trace(trace_path("color").string());
+        b->push_frame({px, 640, 480}, helios::color_scenes::thesis_bounds());
         state.ResumeTiming();
-        finish(state, b, "color_path", cycles);
+        finish(state, *b, "color_path", cycles);
     }
     rate(state, cycles);
     if (trace) fs::remove(trace_path("color"));
@@ -150,16 +151,19 @@ void harness_tm(benchmark::State& state, bool trace) {
     for (int i = 0; i < 400; ++i) f.push_back({16 + (i % 40) * 15, 16 + (i / 40) * 44});
     const helios::golden::TmFrame g = helios::golden::tm_match(a, b2, f);
     uint64_t cycles = 0;
+    std::unique_ptr<tb::TmBench<Vtm_core>> b;
     for (auto _ : state) {
         state.PauseTiming();
-        tb::TmBench<Vtm_core> b(tb::StallConfig{}, 9, 3, tb::FeatureRelease::AfterImages);
-        if (trace) b.sim().open_trace(trace_path("tm").string());
-        b.push_image(a);
-        b.push_image(b2);
-        b.push_features(f);
-        b.expect(g);
+        b.reset();
+        b = std::make_unique<tb::TmBench<Vtm_core>>(tb::StallConfig{}, 9, 3,
+                                                    tb::FeatureRelease::AfterImages);
+        if (trace) b->sim().open_trace(trace_path("tm").string());
+        b->push_image(a);
+        b->push_image(b2);
+        b->push_features(f);
+        b->expect(g);
         state.ResumeTiming();
-        finish(state, b, "tm_core", cycles);
+        finish(state, *b, "tm_core", cycles);
     }
     rate(state, cycles);
     if (trace) fs::remove(trace_path("tm"));
@@ -175,21 +179,23 @@ void harness_top(benchmark::State& state, bool trace) {
     cv::cvtColor(moved, rgb, cv::COLOR_GRAY2RGB);
     const std::vector<uint16_t> f1 = helios::golden::rgb888_to_rgb565(rgb);
     uint64_t cycles = 0;
+    std::unique_ptr<tb::system::RtlDevice> rtl;
     for (auto _ : state) {
         state.PauseTiming();
+        rtl.reset();
         tb::system::RtlDeviceOptions o;
         if (trace) {
             o.trace_path = trace_path("top").string();
             o.trace_first = 1;
             o.trace_last = 1;
         }
-        tb::system::RtlDevice rtl(o);
-        rtl.configure(helios::sw::system::Settings{});
-        (void)rtl.process(f0);
-        const uint64_t c0 = rtl.cycle();
+        rtl = std::make_unique<tb::system::RtlDevice>(o);
+        rtl->configure(helios::sw::system::Settings{});
+        (void)rtl->process(f0);
+        const uint64_t c0 = rtl->cycle();
         state.ResumeTiming();
-        const auto hf = rtl.process(f1);
-        cycles += rtl.cycle() - c0;
+        const auto hf = rtl->process(f1);
+        cycles += rtl->cycle() - c0;
         benchmark::DoNotOptimize(hf.features);
     }
     rate(state, cycles);

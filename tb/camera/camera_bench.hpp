@@ -55,6 +55,7 @@ public:
         : dut_(dut), src_(src), apply_(std::move(apply)) {}
     void add(const Settings& s) { frames_.push_back(s); }
     void sample(uint64_t) override {}
+    bool samples() const override { return false; }
     void drive(uint64_t) override {
         if (frames_.empty()) return;
         apply_(dut_, frames_[std::min(src_.user_cycles().size(), frames_.size() - 1)]);

@@ -141,6 +141,7 @@ public:
     const std::vector<uint64_t>& driven_cycles() const { return cycles_; }
 
     void sample(uint64_t) override {}
+    bool samples() const override { return false; }
 
     void drive(uint64_t cycle) override {
         acc_ += clock_.num;

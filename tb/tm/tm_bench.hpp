@@ -48,6 +48,7 @@ public:
     bool idle() const { return released_ == frames_.size(); }
 
     void sample(uint64_t) override {}
+    bool samples() const override { return false; }
     void drive(uint64_t) override {
         while (released_ < frames_.size() && may_release(released_)) {
             for (const Beat& b : frames_[released_]) feat_.push(b);
@@ -103,6 +104,7 @@ public:
     const std::string& error() const { return error_; }
 
     void sample(uint64_t) override {}
+    bool samples() const override { return false; }
     void drive(uint64_t cycle) override {
         // The source runs first: it offers the pixel pushed in the last drive at this edge, so
         // only that one may still be queued; one clock later the queue must be empty.

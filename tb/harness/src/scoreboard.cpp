@@ -26,6 +26,12 @@ Scoreboard::Scoreboard(std::string name, bool check_sideband)
     : name_(std::move(name)), check_sideband_(check_sideband) {}
 
 void Scoreboard::expect(const Expected& item) {
+    // Matched items are dropped once they are half the vector, so a long run of frames expected
+    // one after the other holds no more than twice what is pending.
+    if (head_ > 0 && 2 * head_ >= queue_.size()) {
+        queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(head_));
+        head_ = 0;
+    }
     queue_.push_back(item);
 }
 
@@ -35,6 +41,7 @@ void Scoreboard::expect_frame(const std::vector<uint64_t>& pixels, int width, in
         throw std::invalid_argument("Scoreboard::expect_frame: " + std::to_string(pixels.size()) +
                                     " pixels for a " + std::to_string(width) + "x" +
                                     std::to_string(height) + " frame");
+    queue_.reserve(queue_.size() + pixels.size());
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             expect(Expected{pixels[static_cast<size_t>(y) * static_cast<size_t>(width) +
@@ -48,20 +55,20 @@ std::string Scoreboard::describe(const Expected& e) const {
                : std::string();
 }
 
-void Scoreboard::check(const Beat& actual, uint64_t cycle) {
+void Scoreboard::check_slow(const Beat& actual, uint64_t cycle) {
     if (!ok()) return;
     const size_t index = matched_;
     // Built only on a failure: this runs on every handshake of every checked stream.
     auto where = [cycle] {
         return " at cycle " + std::to_string(cycle);
     };
-    if (queue_.empty()) {
+    if (done()) {
         error_ = name_ + ": unexpected extra item " + std::to_string(index) + where() +
                  " (nothing more was expected): got " +
                  beat_text(actual.data, actual.last, actual.user, 1);
         return;
     }
-    const Expected& e = queue_.front();
+    const Expected& e = queue_[head_];
     const bool same = ((actual.data ^ e.data) & e.mask) == 0 &&
                       (!check_sideband_ || (actual.last == e.last && actual.user == e.user));
     if (!same) {
@@ -73,7 +80,7 @@ void Scoreboard::check(const Beat& actual, uint64_t cycle) {
                  (e.mask == ~uint64_t{0} ? "" : " (data compared under mask " + hex(e.mask) + ")");
         return;
     }
-    queue_.pop_front();
+    if (++head_ == queue_.size()) drop_pending();
     ++matched_;
 }
 
@@ -86,11 +93,10 @@ std::function<void(const Beat&, uint64_t)> Scoreboard::checker() {
 std::string Scoreboard::summary() const {
     if (!ok()) return error_;
     if (!done()) {
-        const Expected& e = queue_.front();
-        return name_ + ": " + std::to_string(queue_.size()) +
-               " expected item(s) never arrived after " + std::to_string(matched_) +
-               " matched; first missing is item " + std::to_string(matched_) + describe(e) + ": " +
-               beat_text(e.data, e.last, e.user, 1);
+        const Expected& e = queue_[head_];
+        return name_ + ": " + std::to_string(pending()) + " expected item(s) never arrived after " +
+               std::to_string(matched_) + " matched; first missing is item " +
+               std::to_string(matched_) + describe(e) + ": " + beat_text(e.data, e.last, e.user, 1);
     }
     return name_ + ": ok, " + std::to_string(matched_) + " item(s) matched";
 }

@@ -64,13 +64,8 @@ StallGen::StallGen(double probability, unsigned max_burst, uint64_t seed, uint64
     if (max_burst == 0) throw std::invalid_argument("StallGen: max_burst must be at least 1");
 }
 
-bool StallGen::stall() {
-    if (remaining_ > 0) {
-        --remaining_;
-        return true;
-    }
-    // No draw when stalls are off, so StallMode::None costs nothing per cycle.
-    if (probability_ <= 0.0 || uniform01(rng_) >= probability_) return false;
+bool StallGen::draw() {
+    if (uniform01(rng_) >= probability_) return false;
     remaining_ = static_cast<unsigned>(uniform_int(rng_, 1, max_burst_)) - 1;
     return true;
 }

@@ -24,6 +24,11 @@ public:
     // drive() is called again. Override to put outputs into their reset state (AXI4-Stream wants
     // tvalid low during reset) and to forget protocol state that reset ends.
     virtual void on_reset() {}
+
+    // False for an agent whose sample() (or drive()) does nothing, so Sim does not call it on
+    // every cycle. Asked once, when the agent is added.
+    virtual bool samples() const { return true; }
+    virtual bool drives() const { return true; }
 };
 
 }  // namespace helios::tb

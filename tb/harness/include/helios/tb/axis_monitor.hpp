@@ -10,6 +10,7 @@
 #include "helios/tb/agent.hpp"
 #include "helios/tb/axis_signals.hpp"
 #include "helios/tb/format.hpp"
+#include "helios/tb/scoreboard.hpp"
 
 namespace helios::tb {
 
@@ -29,6 +30,9 @@ public:
     // Called for every handshake, in order, with the cycle it happened at: how a bench checks a
     // stream between two models that no agent of its own consumes.
     std::function<void(const Beat&, uint64_t cycle)> on_beat;
+    // A scoreboard that checks every handshake, before on_beat (null: none), called directly;
+    // it must outlive the monitor's last handshake.
+    void check_with(Scoreboard* sb) { sb_ = sb; }
 
     uint64_t handshakes() const { return handshakes_; }
     // Edges with tvalid && !tready: the sink side holding the stream back.
@@ -39,35 +43,41 @@ public:
 
     void sample(uint64_t cycle) override {
         const bool valid = *sig_.tvalid != 0;
+        if (!valid) {
+            if (pending_ && error_.empty())
+                fail(cycle, "tvalid dropped before the handshake of the beat presented at cycle " +
+                                std::to_string(pending_since_));
+            pending_ = false;
+            if (handshakes_ > 0) ++open_bubbles_;
+            return;
+        }
         const bool ready = *sig_.tready != 0;
         const Beat now{static_cast<uint64_t>(*sig_.tdata), sig_.tlast && *sig_.tlast != 0,
                        sig_.tuser && *sig_.tuser != 0};
-        if (pending_ && error_.empty()) {
-            if (!valid)
-                fail(cycle, "tvalid dropped before the handshake of the beat presented at cycle " +
-                                std::to_string(pending_since_));
-            else if (!(now == held_))
-                fail(cycle,
-                     "beat changed while waiting for tready: was data=" + hex(held_.data) +
-                         " last=" + std::to_string(held_.last) +
-                         " user=" + std::to_string(held_.user) + ", now data=" + hex(now.data) +
-                         " last=" + std::to_string(now.last) + " user=" + std::to_string(now.user));
-        }
-        if (valid && ready) {
+        if (pending_ && error_.empty() && !(now == held_))
+            fail(cycle, "beat changed while waiting for tready: was data=" + hex(held_.data) +
+                            " last=" + std::to_string(held_.last) +
+                            " user=" + std::to_string(held_.user) + ", now data=" + hex(now.data) +
+                            " last=" + std::to_string(now.last) +
+                            " user=" + std::to_string(now.user));
+        if (ready) {
             ++handshakes_;
             bubble_cycles_ += open_bubbles_;
             open_bubbles_ = 0;
+            if (sb_) sb_->check(now, cycle);
             if (on_beat) on_beat(now, cycle);
-        } else if (!valid && handshakes_ > 0) {
-            ++open_bubbles_;
+            pending_ = false;
+            return;
         }
-        if (valid && !ready) ++stall_cycles_;
-        if (valid && !ready && !pending_) pending_since_ = cycle;
-        pending_ = valid && !ready;
+        // Only a beat left waiting is compared on the next edge.
+        ++stall_cycles_;
+        if (!pending_) pending_since_ = cycle;
+        pending_ = true;
         held_ = now;
     }
 
     void drive(uint64_t /*cycle*/) override {}
+    bool drives() const override { return false; }
 
     // Reset is the one thing allowed to withdraw a presented beat.
     void on_reset() override { pending_ = false; }
@@ -79,6 +89,7 @@ private:
     }
 
     AxisSignals<T> sig_;
+    Scoreboard* sb_ = nullptr;
     std::string name_;
     std::string error_;
     bool pending_ = false;

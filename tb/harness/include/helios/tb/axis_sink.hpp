@@ -10,6 +10,7 @@
 
 #include "helios/tb/agent.hpp"
 #include "helios/tb/axis_signals.hpp"
+#include "helios/tb/scoreboard.hpp"
 #include "helios/tb/stall.hpp"
 
 namespace helios::tb {
@@ -25,6 +26,9 @@ public:
 
     // Called for every handshake, in order, with the cycle it happened at.
     std::function<void(const Beat&, uint64_t cycle)> on_beat;
+    // A scoreboard that checks every handshake, before on_beat (null: none): a direct call, as
+    // it runs on every beat of every checked output. It must outlive the sink's last handshake.
+    void check_with(Scoreboard* sb) { sb_ = sb; }
 
     uint64_t received() const { return received_; }
     // Throw std::logic_error before the first handshake (see AxisSource).
@@ -65,6 +69,7 @@ public:
             beats_.push_back(b);
             beat_cycles_.push_back(cycle);
         }
+        if (sb_) sb_->check(b, cycle);
         if (on_beat) on_beat(b, cycle);
     }
 
@@ -89,6 +94,7 @@ private:
 
     AxisSignals<T> sig_;
     StallGen stall_;
+    Scoreboard* sb_ = nullptr;
     bool keep_;
     bool held_ = false;
     uint64_t hold_from_ = 0;

@@ -43,16 +43,9 @@ template <class T>
 class Input final : public BenchStream {
 public:
     Input(std::string name, AxisSignals<T> sig, StallConfig stall)
-        : name_(std::move(name)), source_(sig, stall), monitor_(sig, name_) {
-        monitor_.on_beat = [this](const Beat& b, uint64_t cycle) {
-            if (on_beat) on_beat(b, cycle);
-        };
-    }
+        : name_(std::move(name)), source_(sig, stall), monitor_(sig, name_) {}
     Input(const Input&) = delete;
     Input& operator=(const Input&) = delete;
-
-    // Called for every handshake with the cycle it happened at: a bench's own bookkeeping.
-    std::function<void(const Beat&, uint64_t cycle)> on_beat;
 
     // Through these, the stream's frame starts (tuser beats) are recorded for FrameSettings.
     void push(const Beat& b) {
@@ -90,6 +83,11 @@ private:
     AxisSource<T> source_;
     AxisMonitor<T> monitor_;
     std::vector<uint64_t> frame_starts_;
+
+public:
+    // Called for every handshake with the cycle it happened at: a bench's own bookkeeping. It is
+    // the monitor's own callback, so a stream nobody listens to costs no call per beat.
+    std::function<void(const Beat&, uint64_t cycle)>& on_beat = monitor_.on_beat;
 };
 
 // A master port of the DUT: the sink, a monitor of the AXI rule, and the scoreboard of the
@@ -99,21 +97,18 @@ class Output final : public BenchStream {
 public:
     Output(std::string name, AxisSignals<T> sig, StallConfig stall, bool keep)
         : name_(std::move(name)), sink_(sig, stall, keep), monitor_(sig, name_), sb_(name_) {
-        sink_.on_beat = [this](const Beat& b, uint64_t cycle) {
-            if (checked_) sb_.check(b, cycle);
-            if (on_beat) on_beat(b, cycle);
-        };
+        sink_.check_with(&sb_);
     }
     Output(const Output&) = delete;
     Output& operator=(const Output&) = delete;
 
-    // Called after the scoreboard for every handshake: a bench's own bookkeeping.
-    std::function<void(const Beat&, uint64_t cycle)> on_beat;
-
     void expect(const Expected& e) { sb_.expect(e); }
     // Off for runs that lose words on purpose (an overflowing FIFO): the stream is compared as a
     // whole afterwards instead of word by word, and run() does not wait for the predictions.
-    void set_checked(bool on) { checked_ = on; }
+    void set_checked(bool on) {
+        checked_ = on;
+        sink_.check_with(on ? &sb_ : nullptr);
+    }
 
     AxisSink<T>& sink() { return sink_; }
     const AxisSink<T>& sink() const { return sink_; }
@@ -142,6 +137,11 @@ private:
     AxisMonitor<T> monitor_;
     Scoreboard sb_;
     bool checked_ = true;
+
+public:
+    // Called after the scoreboard for every handshake: a bench's own bookkeeping (the sink's own
+    // callback, so an output nobody listens to costs no call per beat).
+    std::function<void(const Beat&, uint64_t cycle)>& on_beat = sink_.on_beat;
 };
 
 // A stream between two models of one DUT (a chain of cores in one Sim): nothing of the bench
@@ -151,15 +151,10 @@ class Tap final : public BenchStream {
 public:
     Tap(std::string name, AxisSignals<T> sig)
         : name_(std::move(name)), monitor_(sig, name_), sb_(name_) {
-        monitor_.on_beat = [this](const Beat& b, uint64_t cycle) {
-            sb_.check(b, cycle);
-            if (on_beat) on_beat(b, cycle);
-        };
+        monitor_.check_with(&sb_);
     }
     Tap(const Tap&) = delete;
     Tap& operator=(const Tap&) = delete;
-
-    std::function<void(const Beat&, uint64_t cycle)> on_beat;
 
     void expect(const Expected& e) { sb_.expect(e); }
     const AxisMonitor<T>& monitor() const { return monitor_; }
@@ -182,6 +177,10 @@ private:
     std::string name_;
     AxisMonitor<T> monitor_;
     Scoreboard sb_;
+
+public:
+    // Called after the scoreboard for every handshake (the monitor's own callback).
+    std::function<void(const Beat&, uint64_t cycle)>& on_beat = monitor_.on_beat;
 };
 
 // The base of every core's bench. A bench adds its streams and agents in its constructor, then

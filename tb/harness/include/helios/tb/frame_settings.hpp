@@ -48,6 +48,7 @@ public:
     }
 
     void sample(uint64_t /*cycle*/) override {}
+    bool samples() const override { return false; }
 
     void drive(uint64_t cycle) override {
         // drive(c) follows edge c - 1: a first beat first seen taken now was taken at c - 1.
@@ -61,10 +62,15 @@ public:
         const bool first_is_next = next_ < starts_.size() && starts_[next_] == next_beat;
         if (draw_ && due_ == next_ && !first_is_next) {
             apply_(draw_(rng_));
+            applied_ = kNone;
             return;
         }
         if (settings_.empty()) return;
-        apply_(settings_[std::min(due_, settings_.size() - 1)]);
+        // The ports keep what was written last; only a change of frame writes them again.
+        const size_t k = std::min(due_, settings_.size() - 1);
+        if (k == applied_) return;
+        apply_(settings_[k]);
+        applied_ = k;
     }
 
 private:
@@ -73,8 +79,10 @@ private:
     Apply apply_;
     std::vector<Settings> settings_;
     uint64_t delay_;
-    size_t next_ = 0;                     // the first frame whose first beat is not taken yet
+    size_t next_ = 0;  // the first frame whose first beat is not taken yet
+    static constexpr size_t kNone = static_cast<size_t>(-1);
     size_t due_ = 0;                      // the first frame not yet sampled by the core
+    size_t applied_ = kNone;              // the index into settings_ on the ports
     std::vector<uint64_t> sample_edges_;  // of every frame whose first beat was taken
     std::function<Settings(std::mt19937_64&)> draw_;
     std::mt19937_64 rng_;

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -88,6 +87,9 @@ public:
     // nor driven) while rst is 1, so nothing handshakes during reset.
     void add(Agent& agent) {
         agents_.push_back(&agent);
+        // Per-cycle calls only for the phases an agent uses: a passive monitor drives nothing.
+        if (agent.samples()) samplers_.push_back(&agent);
+        if (agent.drives()) drivers_.push_back(&agent);
         // Set the agent's inputs for the coming edge now, or that edge would see stale values.
         if (!model_->rst) agent.drive(cycle_);
     }
@@ -97,18 +99,7 @@ public:
         // that must be this one.
         Verilated::threadContextp(ctx_.get());
         model_->eval();  // inputs may have been poked since the last eval
-        const bool active = !model_->rst;
-        if (active)
-            for (Agent* a : agents_) a->sample(cycle_);
-        model_->clk = 1;
-        model_->eval();
-        dump(cycle_, kTimePerCycle * cycle_ + kTimePerCycle / 2);
-        ++cycle_;
-        if (active && !model_->rst)
-            for (Agent* a : agents_) a->drive(cycle_);
-        model_->clk = 0;
-        model_->eval();
-        dump(cycle_, kTimePerCycle * cycle_);
+        cycle_edges();
     }
 
     void reset(unsigned cycles = 4) {
@@ -125,12 +116,17 @@ public:
     }
 
     // Ticks until done() holds, at most max_cycles times. False on timeout (or if the RTL
-    // executed $finish), which is how tests turn a hang into a failure.
-    bool run_until(const std::function<bool()>& done, uint64_t max_cycles) {
+    // executed $finish), which is how tests turn a hang into a failure. The same cycles as that
+    // many tick() calls, one eval fewer per cycle: only done() runs between two of them, and it
+    // reads, so the first tick's eval of what was poked before the call is the only one needed.
+    template <class Done>
+    bool run_until(Done&& done, uint64_t max_cycles) {
         for (uint64_t i = 0; i < max_cycles; ++i) {
             if (done()) return true;
             if (ctx_->gotFinish()) return false;
-            tick();
+            Verilated::threadContextp(ctx_.get());
+            if (i == 0) model_->eval();
+            cycle_edges();
         }
         return done();
     }
@@ -162,6 +158,24 @@ private:
         return folded == 0 ? 1 : folded;
     }
 
+    // One clock cycle from settled inputs: agents sample, the rising edge, agents drive the next
+    // edge's inputs, the falling edge settles them (so the model reads consistently between
+    // cycles).
+    void cycle_edges() {
+        const bool active = !model_->rst;
+        if (active)
+            for (Agent* a : samplers_) a->sample(cycle_);
+        model_->clk = 1;
+        model_->eval();
+        dump(cycle_, kTimePerCycle * cycle_ + kTimePerCycle / 2);
+        ++cycle_;
+        if (active && !model_->rst)
+            for (Agent* a : drivers_) a->drive(cycle_);
+        model_->clk = 0;
+        model_->eval();
+        dump(cycle_, kTimePerCycle * cycle_);
+    }
+
     void dump(uint64_t cycle, uint64_t time) {
         if (trace_) trace_->dump(cycle, time);
     }
@@ -172,6 +186,8 @@ private:
     std::unique_ptr<Model> model_;
     std::optional<LazyTrace> trace_;
     std::vector<Agent*> agents_;
+    std::vector<Agent*> samplers_;  // the agents of agents_ that sample, in the same order
+    std::vector<Agent*> drivers_;   // and those that drive
     uint64_t cycle_ = 0;
 };
 

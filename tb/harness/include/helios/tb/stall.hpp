@@ -33,13 +33,23 @@ public:
     // Throws std::invalid_argument unless 0 <= probability <= 1 and max_burst >= 1.
     StallGen(double probability, unsigned max_burst, uint64_t seed, uint64_t stream);
 
-    // Call exactly once per cycle; true means "stall this cycle".
-    bool stall();
+    // Call exactly once per cycle; true means "stall this cycle". Inline up to the draw: with
+    // stalls off it is one compare on every cycle of every agent.
+    bool stall() {
+        if (remaining_ > 0) {
+            --remaining_;
+            return true;
+        }
+        // No draw when stalls are off, so StallMode::None costs nothing per cycle.
+        return probability_ > 0.0 && draw();
+    }
 
     // Raw bits from the same stream, e.g. to poison a bus that carries no valid data.
     uint64_t bits() { return rng_(); }
 
 private:
+    bool draw();
+
     std::mt19937_64 rng_;
     double probability_;
     unsigned max_burst_;
