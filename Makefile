@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # What users type: make, make test, make run, make lint, make synth, make profile, make coverage,
-# make format, make formal, make sanitize, make fuzz.
+# make format, make formal, make sanitize, make fuzz, make soak.
 # Every target installs missing Debian packages first (scripts/install-deps says which).
 
 BUILD  ?= build
@@ -8,7 +8,7 @@ JOBS   ?= 2
 FAMILY ?= xc7
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test lint synth run profile coverage format format-check formal sanitize fuzz clean
+.PHONY: all deps configure build test soak lint synth run profile coverage format format-check formal sanitize fuzz clean
 
 all: build
 
@@ -23,8 +23,19 @@ configure: $(BUILD)/CMakeCache.txt
 build: deps configure
 	cmake --build $(BUILD) -j$(JOBS)
 
+# The regression; the soak run (label soak) is not part of it.
 test: build
-	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -LE soak
+
+# The soak run (docs/robustness.md, "Soak"): random scenarios through the system top, one shard
+# per CPU (cmake -DHELIOS_SOAK_SHARDS=n), each starting seeds for SOAK_SECONDS; a CI job gives
+# each run its own SOAK_SEED_BASE (1,000,000 apart), so a longer soak is more jobs.
+SOAK_SECONDS ?= 60
+SOAK_SEED_BASE ?= 0
+soak: deps configure
+	cmake --build $(BUILD) -j$(JOBS) --target test_system_soak
+	HELIOS_SOAK_SECONDS=$(SOAK_SECONDS) HELIOS_SOAK_SEED_BASE=$(SOAK_SEED_BASE) \
+	  ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -L soak
 
 # Verilator -Wall on every registered core variant, a Yosys elaboration with no latch, the RTL
 # file headers, and the C++ format: rebuilt only for what changed (CMake dependencies).

@@ -32,7 +32,7 @@ struct RtlDevice::Impl {
           sim(o.seed),
           camera(HELIOS_AXIS_SLAVE(sim.dut(), s_axis_cam), o.camera),
           sram(sim.dut(), 3, size_t{1} << formats::sram::kAddrBits, o.seed),
-          bus(HELIOS_AXIL_SIGNALS(sim.dut(), s_axil)),
+          bus(HELIOS_AXIL_SIGNALS(sim.dut(), s_axil), o.bus),
           uart(&sim.dut().uart_tx_o, hr::kUartDivDefault),
           sensor(HELIOS_SENSOR_PINS(sim.dut(), cam_), o.sensor_clock) {
         o.sensor_timing.check();
@@ -152,6 +152,10 @@ RtlDevice::RtlDevice(RtlDeviceOptions options) : impl_(std::make_unique<Impl>(op
 
 RtlDevice::~RtlDevice() = default;
 
+void RtlDevice::set_watchdog(uint64_t cycles) {
+    impl_->opt.watchdog = cycles;
+}
+
 uint64_t RtlDevice::cycle() const {
     return impl_->sim.cycle();
 }
@@ -265,8 +269,9 @@ HardwareFrame RtlDevice::run_frame(std::span<const uint16_t> rgb565,
         d.camera.push(Beat{rgb565[i], last, i == 0});
     }
     if (d.mid_frame) {
-        // Software writes the next frame's settings while this one streams in.
-        const uint64_t half = d.camera.sent() - rgb565.size() + rgb565.size() / 2;
+        // Software writes the next frame's settings while this one streams in: once half of
+        // its pixels are taken (counted from the beats queued ahead of it, not the ones taken).
+        const uint64_t half = d.camera.pushed() - rgb565.size() + rgb565.size() / 2;
         if (!d.sim.run_until([&] { return d.camera.sent() >= half; }, d.opt.watchdog))
             throw std::runtime_error("rtl device: frame " + std::to_string(k) +
                                      " stopped before its middle");

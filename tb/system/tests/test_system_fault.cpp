@@ -383,3 +383,73 @@ TEST(SystemOverflow, MatcherFeatureFloodCountedAndRecovers) {
 }
 
 }  // namespace
+
+namespace {
+
+// Soak seed 5: CONTROL.MASK_EN cleared while a frame streams in. The mask writer sampled the
+// enable with the frame's first pixel, so that frame's mask is written and announced; the next
+// frame has none. (RtlDevice wrote "mid-frame" settings before the frame's first pixel, so the
+// frame had no mask and software waited for one: a hang in the bench, not the RTL.)
+TEST(SystemMidFrameSettings, MaskEnableClearedInMidFrameKeepsThisFramesMask) {
+    RtlDeviceOptions o;
+    o.watchdog = 1'000'000;  // a 96x64 frame takes about 30,000 cycles
+    RtlDevice rtl(o);
+    GoldenDevice golden;
+    hs::Settings s = settings();
+    s.color_mask = true;
+    rtl.configure(s);
+    golden.configure(s);
+    lockstep(rtl, golden, 0, 0, "mask on");
+    hs::Settings off = s;
+    off.color_mask = false;
+    rtl.configure_in_mid_frame(off);
+    {
+        const std::vector<uint16_t> f = scene(1);
+        const hs::HardwareFrame g = golden.process(f);
+        const hs::HardwareFrame r = rtl.process(f);
+        expect_same(g, r, true, g.status, "the frame of the write");
+        ASSERT_TRUE(r.mask.has_value());
+        EXPECT_TRUE(*r.mask == *g.mask);
+    }
+    golden.configure(off);
+    lockstep(rtl, golden, 2, 3, "mask off");
+}
+
+}  // namespace
+
+namespace {
+
+// Soak seed 6: tlast faults in a frame whose color mask is written. The mask writer took its
+// line ends from tlast, so an early one moved the rest of the mask and a missing one on the
+// last line kept the mask from completing (software waited for MASK_READY for ever); it frames
+// the labels by the frame size now, like every raster core, and the mask is the clean frame's.
+TEST(SystemMaskFault, TlastFaultsLeaveTheMaskExact) {
+    RtlDeviceOptions o;
+    o.watchdog = 1'000'000;  // a frame takes under 100,000 cycles (RtlDevice::last_stats)
+    RtlDevice rtl(o);
+    GoldenDevice golden;
+    hs::Settings s = settings();
+    s.color_mask = true;
+    rtl.configure(s);
+    golden.configure(s);
+    const size_t w = static_cast<size_t>(s.width), n = w * static_cast<size_t>(s.height);
+    for (int k = 0; k < 3; ++k) {
+        const std::vector<uint16_t> f = scene(k);
+        const hs::HardwareFrame g = golden.process(f);
+        // Frame 1: a tlast early in line 3 and none at the end of the last line.
+        const hs::HardwareFrame r =
+            k == 1 ? rtl.process_with_tlast_faults(f, {3 * w + 7, n - 1}) : rtl.process(f);
+        hs::Status st = g.status;
+        if (k == 1) {
+            const uint8_t flags = fr::kErrEolEarly | fr::kErrEolLate;
+            st.harris_frame_err = st.tm_frame_err = st.streak_frame_err = flags;
+            st.top_err = static_cast<uint16_t>(hr::ErrTopCamera::put(flags));
+        }
+        expect_same(g, r, true, st, "frame " + std::to_string(k));
+        ASSERT_TRUE(g.mask && r.mask);
+        EXPECT_TRUE(*r.mask == *g.mask) << "frame " << k << ": the masks differ";
+    }
+    EXPECT_EQ(rtl.read_reg(hr::kCntCamErrors), 2u);
+}
+
+}  // namespace

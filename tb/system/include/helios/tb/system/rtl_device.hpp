@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "helios/sw/system/device.hpp"
+#include "helios/tb/axil_master.hpp"
 #include "helios/tb/axis_signals.hpp"
 #include "helios/tb/stall.hpp"
 #include "sensor_model.hpp"
@@ -20,6 +21,9 @@ namespace helios::tb::system {
 struct RtlDeviceOptions {
     uint64_t seed = 1;   // Verilator's initial state, and the stall patterns
     StallConfig camera;  // idle cycles between camera pixels (default: none)
+    // How software's register bus presents requests and takes responses (channel order, gaps,
+    // BREADY / RREADY low): the top's back-pressure on its only output to software.
+    AxilTraffic bus;
     // Raw frames (process_raw): the sensor's blanking, and its pixel clock as an enable of clk,
     // by default the MT9V022's 26.67 MHz PIXCLK into the 100 MHz system clock (4 in 15).
     SensorTiming sensor_timing;
@@ -127,6 +131,10 @@ public:
     void push_link_unchecked(std::span<const uint8_t> bytes);
     // Clocks the hardware on without doing anything (the UART drains, results wait).
     void idle(uint64_t cycles);
+
+    // The bound on every wait for the hardware from now on (options.watchdog at first): a
+    // test that knows a frame's size and features sets one derived from them.
+    void set_watchdog(uint64_t cycles);
 
     const RtlFrameStats& last_stats() const { return stats_; }
     uint64_t cycle() const;
