@@ -901,7 +901,9 @@ module helios_top #(
   // The thresholded labels into SRAM for software (CONTROL.MASK_EN, sampled with each frame's
   // first pixel like every setting).
   mask_writer #(
-    .COLORS(COLORS)
+    .COLORS(COLORS),
+    .MAX_W (MAX_W),
+    .MAX_H (MAX_H)
   ) u_mask_writer (
     .clk          (clk),
     .rst          (core_rst),
@@ -910,6 +912,7 @@ module helios_top #(
     .label_last_i (label_last),
     .label_user_i (label_user),
     .en_i         (mask_en),
+    .width_i      (width),
     .height_i     (height),
     .wr_valid_o   (mw_wr_valid),
     .wr_ready_i   (aux_wr_ready),

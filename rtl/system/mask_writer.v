@@ -9,14 +9,17 @@
 // finds a pixel's label at the same offset as its gray value. Masks alternate between two banks
 // so software reads one while the next is written. The label stream never waits (the streak
 // finder does not stall it), so words go through a small FIFO to the SRAM controller's
-// auxiliary port; a word that finds it full is dropped and counted, never waited for. A frame
-// is written only if en_i is high on its first pixel; its mask is complete at the end of line
-// height_i - 1, and done_o pulses once that line's last word has gone to the controller. A
-// frame start in mid-frame restarts the bank; lines past the last and pixels past x = 1023 or
-// y = 511 are not written.
+// auxiliary port; a word that finds it full is dropped and counted, never waited for. The
+// labels are framed by raster_framer (docs/framing.md) with width_i x height_i, never by tlast,
+// so a broken line cannot move a pixel's byte or keep a mask from completing. A frame is
+// written only if en_i is high on its first pixel; its mask is complete at the frame's last
+// pixel, and done_o pulses once that pixel's word has gone to the controller. A frame start in
+// mid-frame restarts the bank; beats outside a frame are not written.
 module mask_writer #(
-  parameter integer COLORS     = 2, // label bits per pixel, 1..8
-  parameter integer FIFO_LOG2  = 2  // log2 of the word FIFO's entries, 2..8
+  parameter integer COLORS     = 2,    // label bits per pixel, 1..8
+  parameter integer FIFO_LOG2  = 2,    // log2 of the word FIFO's entries, 2..8
+  parameter integer MAX_W      = 640,  // largest frame width, 2..1024 (x is 10 bits in the layout)
+  parameter integer MAX_H      = 480   // largest frame height, 1..512 (y is 9 bits in the layout)
 ) (
   input  wire              clk,
   input  wire              rst,
@@ -24,9 +27,10 @@ module mask_writer #(
   // The thresholds' labels, one pixel per pulse of label_valid_i.
   input  wire [COLORS-1:0] label_i,
   input  wire              label_valid_i,
-  input  wire              label_last_i,   // end of line
+  input  wire              label_last_i,   // end of line: checked by the framer, never used
   input  wire              label_user_i,   // first pixel of a frame
   input  wire              en_i,           // CONTROL.MASK_EN, sampled with the first pixel
+  input  wire [10:0]       width_i,        // sampled with the first pixel
   input  wire [9:0]        height_i,       // sampled with the first pixel
 
   // Write client of the SRAM controller.
@@ -49,6 +53,9 @@ module mask_writer #(
     if (FIFO_LOG2 < 2 || FIFO_LOG2 > 8) begin : gen_bad_fifo
       `HELIOS_PARAM_ERROR("mask_writer: FIFO_LOG2 must be in 2..8")
     end
+    if (MAX_W < 2 || MAX_W > 1024 || MAX_H < 1 || MAX_H > 512) begin : gen_bad_size
+      `HELIOS_PARAM_ERROR("mask_writer: need 2 <= MAX_W <= 1024 and 1 <= MAX_H <= 512")
+    end
   endgenerate
 
   localparam [19:0] BANK0      = SRAM_MASK_BANK0[19:0];
@@ -57,9 +64,6 @@ module mask_writer #(
 
   reg        active_q, active_d;   // this frame is being written
   reg        bank_q, bank_d;
-  reg [10:0] x_q, x_d;             // pixel of the line (saturates at 1024)
-  reg [9:0]  y_q, y_d;             // line of the frame
-  reg [9:0]  height_q, height_d;
   reg [23:0] acc_q, acc_d;         // the bytes of the word before this pixel
   reg        done_q, done_d;
   reg [19:0] pend_addr_q, pend_addr_d;  // bank of the mask whose last word is in the FIFO
@@ -73,29 +77,55 @@ module mask_writer #(
   wire               pop = wr_ready_i && !fifo_empty;
 
   wire [19:0] bank_base = bank_q ? BANK0 + BANK_WORDS : BANK0;
+
+  // The labels' position, line and frame ends from the frame size, as every raster core has
+  // them (its error flags are the color path's and the top's to report).
+  wire       f_start, f_pixel, f_eol, f_eof;
+  wire [9:0] f_x;
+  wire [8:0] f_y;
+  raster_framer #(
+    .MIN_W(2),
+    .MIN_H(1),
+    .MAX_W(MAX_W),
+    .MAX_H(MAX_H)
+  ) u_framer (
+    .clk        (clk),
+    .rst        (rst),
+    .beat_i     (label_valid_i),
+    .tuser_i    (label_user_i),
+    .tlast_i    (label_last_i),
+    .width_i    (width_i),
+    .height_i   (height_i),
+    .err_clear_i(1'b0),
+    .in_frame_o (),
+    .next_x_o   (),
+    .next_y_o   (),
+    .start_o    (f_start),
+    .cut_o      (),
+    .pixel_o    (f_pixel),
+    .x_o        (f_x),
+    .y_o        (f_y),
+    .x_last_o   (),
+    .y_last_o   (),
+    .eol_o      (f_eol),
+    .eof_o      (f_eof),
+    .frame_err_o()
+  );
+
   reg  [7:0]  label_byte;
   always @(*) begin
     label_byte             = 8'd0;
     label_byte[COLORS-1:0] = label_i;
   end
   // A frame's first pixel starts it whatever came before.
-  wire        first     = label_valid_i && label_user_i;
-  wire        live      = first ? en_i : active_q;
-  wire [10:0] x_now     = first ? 11'd0 : x_q;
-  wire [9:0]  y_now     = first ? 10'd0 : y_q;
-  wire [9:0]  h_now     = first ? height_i : height_q;
-  wire [23:0] acc_now   = first ? 24'd0 : acc_q;
-  wire        in_map    = !x_now[10] && !y_now[9];
-  wire        word_end  = (x_now[1:0] == 2'd3) || label_last_i;
-  wire        last_line = label_last_i && (y_now == h_now - 10'd1);
-  wire [31:0] word_now  = {8'd0, acc_now} | ({24'd0, label_byte} << {x_now[1:0], 3'd0});
+  wire        live      = f_start ? en_i : active_q;
+  wire [23:0] acc_now   = f_start ? 24'd0 : acc_q;
+  wire        word_end  = (f_x[1:0] == 2'd3) || f_eol;
+  wire [31:0] word_now  = {8'd0, acc_now} | ({24'd0, label_byte} << {f_x[1:0], 3'd0});
 
   always @(*) begin
     active_d    = active_q;
     bank_d      = bank_q;
-    x_d         = x_q;
-    y_d         = y_q;
-    height_d    = height_q;
     acc_d       = acc_q;
     done_d      = 1'b0;
     pend_addr_d = pend_addr_q;
@@ -104,38 +134,28 @@ module mask_writer #(
     push        = 1'b0;
     // Bytes of a word build up from the low end (acc is zero above the pixel's slot), so a
     // short word at a line end leaves its upper bytes zero.
-    push_entry  = {1'b0, bank_base + {3'd0, y_now[8:0], x_now[9:2]}, word_now};
+    push_entry  = {1'b0, bank_base + {3'd0, f_y, f_x[9:2]}, word_now};
 
-    if (first) height_d = height_i;
-
-    if (label_valid_i && live) begin
-      acc_d = (x_now[1:0] == 2'd3) ? 24'd0 : word_now[23:0];
-      if (word_end && in_map) begin
+    if (label_valid_i && f_pixel && live) begin
+      acc_d = word_end ? 24'd0 : word_now[23:0];
+      if (word_end) begin
         push                  = 1'b1;
-        push_entry[ENTRY_W-1] = last_line;
+        push_entry[ENTRY_W-1] = f_eof;
         dropped_d             = fifo_full;
       end
-      if (label_last_i) begin
-        acc_d = 24'd0;
-        x_d   = 11'd0;
-        y_d   = y_now + 10'd1;
-      end else begin
-        x_d = x_now[10] ? x_now : x_now + 11'd1;
-        y_d = y_now;
-      end
-      active_d = !last_line;
-      if (last_line) begin
+      active_d = !f_eof;
+      if (f_eof) begin
         bank_d = !bank_q;
         // The mask is complete when its last word leaves the FIFO; if that word could not be
-        // queued (or lies off the map), now.
-        if (word_end && in_map && !fifo_full) begin
+        // queued, now.
+        if (!fifo_full) begin
           pend_addr_d = bank_base;
         end else begin
           done_d     = 1'b1;
           out_addr_d = bank_base;
         end
       end
-    end else if (label_valid_i) begin
+    end else if (label_valid_i && f_start) begin
       active_d = 1'b0;
     end
 
@@ -149,9 +169,6 @@ module mask_writer #(
     if (rst) begin
       active_q    <= 1'b0;
       bank_q      <= 1'b0;
-      x_q         <= 11'd0;
-      y_q         <= 10'd0;
-      height_q    <= 10'd0;
       acc_q       <= 24'd0;
       done_q      <= 1'b0;
       pend_addr_q <= BANK0;
@@ -160,9 +177,6 @@ module mask_writer #(
     end else begin
       active_q    <= active_d;
       bank_q      <= bank_d;
-      x_q         <= x_d;
-      y_q         <= y_d;
-      height_q    <= height_d;
       acc_q       <= acc_d;
       done_q      <= done_d;
       pend_addr_q <= pend_addr_d;
