@@ -392,7 +392,7 @@ namespace {
 // frame had no mask and software waited for one: a hang in the bench, not the RTL.)
 TEST(SystemMidFrameSettings, MaskEnableClearedInMidFrameKeepsThisFramesMask) {
     RtlDeviceOptions o;
-    o.watchdog = 1'000'000;  // a 96x64 frame takes about 30,000 cycles
+    o.watchdog = 1'000'000;  // a hang fails within 1 M cycles, not the default 20 M
     RtlDevice rtl(o);
     GoldenDevice golden;
     hs::Settings s = settings();
@@ -425,7 +425,7 @@ namespace {
 // the labels by the frame size now, like every raster core, and the mask is the clean frame's.
 TEST(SystemMaskFault, TlastFaultsLeaveTheMaskExact) {
     RtlDeviceOptions o;
-    o.watchdog = 1'000'000;  // a frame takes under 100,000 cycles (RtlDevice::last_stats)
+    o.watchdog = 1'000'000;  // a hang fails within 1 M cycles, not the default 20 M
     RtlDevice rtl(o);
     GoldenDevice golden;
     hs::Settings s = settings();

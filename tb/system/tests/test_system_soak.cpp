@@ -366,6 +366,8 @@ private:
         golden_ = std::make_unique<GoldenDevice>();
         golden_->configure(s_);
         last_features_ = 0;
+        flood_ = false;
+        last_source_tm_ = false;
     }
 
     void log(const std::string& line) const {
@@ -405,6 +407,13 @@ private:
         color_gate_ = s_.color_enable;  // this frame's (a mid-frame write is for the next)
         log("  " + std::to_string(rtl_.last_stats().cycles) + " cycles, " +
             std::to_string(g.features) + " features, bound " + std::to_string(bound));
+        // Floods (Options::floods): this frame's features came while the FIFO may have held
+        // more than it has room for, so some may be lost (and counted); the pairs that join
+        // them, next frame's, are then the golden ones with some taken out.
+        const bool lossy_pairs = flood_;
+        flood_ = last_features_ + g.features + 2 > kFeatFifoEntries;
+        if (flood_ && !opt_.floods)
+            throw std::logic_error("a feature flood with floods off (the frame size bound)");
         last_features_ = g.features;
         ++t_.frames;
         g.index = rtl_frames_++;
@@ -424,6 +433,10 @@ private:
         if (e.pairs) {
             if (r.pairs.has_value() != g.pairs.has_value()) {
                 out += " pairs present " + std::to_string(r.pairs.has_value()) + ";";
+            } else if (g.pairs && lossy_pairs) {
+                if (!is_subsequence(r.pairs->pairs, g.pairs->pairs) ||
+                    r.pairs->dropped > g.pairs->dropped)
+                    out += " pairs after a flood: not the golden ones minus the lost;";
             } else if (g.pairs) {
                 diff_list(out, "pairs", g.pairs->pairs, r.pairs->pairs);
                 if (r.pairs->dropped != g.pairs->dropped)
@@ -465,9 +478,18 @@ private:
             out += " mask present " + std::to_string(r.mask.has_value()) + ";";
         else if (g.mask && !(*r.mask == *g.mask))
             out += " mask differs;";
+        // The losses of a flood are counted as they happen, all before the frame's end.
+        if (flood_) g.status.tm_overflow = r.status.tm_overflow;
         out += diff_status(g.status, r.status);
         if (!out.empty()) throw Mismatch("frame " + std::to_string(g.index) + ":" + out);
 
+        if (lossy_pairs || flood_) counts_valid_ = false;  // CNT_PAIRS counts the kept ones
+        // A priority-queue frame after a matcher frame: the matcher still joins the features of
+        // the one before into this frame's image and counts those pairs (CNT_PAIRS,
+        // CNT_TM_DROPPED), but software takes no pair list for it.
+        const bool tm = s_.features == hs::FeatureSource::kTemplateMatch;
+        if (!tm && last_source_tm_) counts_valid_ = false;
+        last_source_tm_ = tm;
         if (counts_valid_) {
             ++sum_.frames;
             sum_.features += g.features;
@@ -478,6 +500,10 @@ private:
             if (g.streaks) sum_.streaks += r.streaks->streaks.size();
         }
         cam_errors_ += e.flips.size();
+        if (flood_) {
+            rtl_.write_reg(hr::kErrClear, static_cast<uint32_t>(hr::ErrClearTm::put(1)));
+            ++t_.writes;
+        }
         if (streaks_lost) {
             rtl_.write_reg(hr::kErrClear, static_cast<uint32_t>(hr::ErrClearStreak::put(1)));
             ++t_.writes;
@@ -743,12 +769,14 @@ private:
     std::unique_ptr<GoldenDevice> golden_;
     hs::Settings s_;
     ContentState content_;
-    uint32_t last_features_ = 0;  // features that may still wait in the matcher's FIFO
-    uint64_t rtl_frames_ = 0;     // RtlDevice's frame index of the next frame
-    uint64_t cam_errors_ = 0;     // CNT_CAM_ERRORS as the faults since its last clear say
-    bool counts_valid_ = true;    // only well-formed frames since the counters started
-    bool gates_open_ = false;     // a frame has passed the cores' gates since the last reset
-    bool color_gate_ = false;     // and the color path's gate passed the last one
+    uint32_t last_features_ = 0;   // features that may still wait in the matcher's FIFO
+    bool flood_ = false;           // the last frame's features may have found the FIFO full
+    bool last_source_tm_ = false;  // the last frame's features went to the matcher
+    uint64_t rtl_frames_ = 0;      // RtlDevice's frame index of the next frame
+    uint64_t cam_errors_ = 0;      // CNT_CAM_ERRORS as the faults since its last clear say
+    bool counts_valid_ = true;     // only well-formed frames since the counters started
+    bool gates_open_ = false;      // a frame has passed the cores' gates since the last reset
+    bool color_gate_ = false;      // and the color path's gate passed the last one
     Sums sum_;
     std::vector<uint8_t> sent_;
     int step_ = -1;
