@@ -49,7 +49,9 @@ inline void expect_same(const sw::system::HardwareFrame& g, const sw::system::Ha
         EXPECT_EQ(*r.streaks, *g.streaks);
     }
     ASSERT_EQ(r.mask.has_value(), g.mask.has_value());
-    if (g.mask) EXPECT_TRUE(*r.mask == *g.mask) << "the color masks differ";
+    if (g.mask) {
+        EXPECT_TRUE(*r.mask == *g.mask) << "the color masks differ";
+    }
     EXPECT_EQ(r.status, g.status);
 }
 

@@ -407,6 +407,24 @@ TEST(SystemOverflow, MatcherFeatureFloodCountedAndTheNextFramesExact) {
 
 }  // namespace
 
+// Both back ends with the colour mask on, and a watchdog that fails a hang within 1 M cycles
+// rather than the default 20 M.
+struct MaskRig {
+    static RtlDeviceOptions options() {
+        RtlDeviceOptions o;
+        o.watchdog = 1'000'000;
+        return o;
+    }
+    MaskRig() {
+        s.color_mask = true;
+        rtl.configure(s);
+        golden.configure(s);
+    }
+    RtlDevice rtl{options()};
+    GoldenDevice golden;
+    hs::Settings s = settings();
+};
+
 namespace {
 
 // Soak seed 5: CONTROL.MASK_EN cleared while a frame streams in. The mask writer sampled the
@@ -414,14 +432,10 @@ namespace {
 // frame has none. (RtlDevice wrote "mid-frame" settings before the frame's first pixel, so the
 // frame had no mask and software waited for one: a hang in the bench, not the RTL.)
 TEST(SystemMidFrameSettings, MaskEnableClearedInMidFrameKeepsThisFramesMask) {
-    RtlDeviceOptions o;
-    o.watchdog = 1'000'000;  // a hang fails within 1 M cycles, not the default 20 M
-    RtlDevice rtl(o);
-    GoldenDevice golden;
-    hs::Settings s = settings();
-    s.color_mask = true;
-    rtl.configure(s);
-    golden.configure(s);
+    MaskRig m;
+    RtlDevice& rtl = m.rtl;
+    GoldenDevice& golden = m.golden;
+    hs::Settings& s = m.s;
     lockstep(rtl, golden, 0, 0, "mask on");
     hs::Settings off = s;
     off.color_mask = false;
@@ -447,14 +461,10 @@ namespace {
 // last line kept the mask from completing (software waited for MASK_READY for ever); it frames
 // the labels by the frame size now, like every raster core, and the mask is the clean frame's.
 TEST(SystemMaskFault, TlastFaultsLeaveTheMaskExact) {
-    RtlDeviceOptions o;
-    o.watchdog = 1'000'000;  // a hang fails within 1 M cycles, not the default 20 M
-    RtlDevice rtl(o);
-    GoldenDevice golden;
-    hs::Settings s = settings();
-    s.color_mask = true;
-    rtl.configure(s);
-    golden.configure(s);
+    MaskRig m;
+    RtlDevice& rtl = m.rtl;
+    GoldenDevice& golden = m.golden;
+    hs::Settings& s = m.s;
     const size_t w = static_cast<size_t>(s.width), n = w * static_cast<size_t>(s.height);
     for (int k = 0; k < 3; ++k) {
         const std::vector<uint16_t> f = scene(k);

@@ -42,8 +42,9 @@ using helios::tb::system::RtlDeviceOptions;
 // while they wait for the next image, and the next frame's while the matcher drains them; with
 // a marker per frame, two frames of at most kNoFloodPixels pixels can never fill it, however
 // many features they carry. Floods (more features than that) are kept out of the soak unless
-// Options::floods is set, because the matcher still loses features after one
-// (docs/robustness.md, open finding).
+// Options::floods is set: which of a flood's features find room depends on timing the golden
+// back end does not model (docs/tm.md section 4, "What a flood leaves"), so only the kept
+// pairs' subset relation can be checked then.
 constexpr uint32_t kFeatFifoEntries = 1u << 13;
 constexpr int kNoFloodPixels = static_cast<int>(kFeatFifoEntries - 2) / 2;
 // STREAK_DATA (helios_top's STREAK_FIFO_LOG2 = 10): software reads a frame's records once its
