@@ -44,7 +44,7 @@ std::vector<TmFeature> harris_features(const cv::Mat& img, uint16_t threshold) {
     std::vector<TmFeature> f;
     for (uint32_t w : h.features) {
         const helios::formats::Feature d = helios::formats::harris::unpack(w);
-        f.push_back({d.x, d.y});
+        f.push_back({static_cast<int>(d.x), static_cast<int>(d.y)});
     }
     return f;
 }
@@ -161,7 +161,7 @@ void expect_opencv_argmin(const cv::Mat& a, const cv::Mat& b, const std::vector<
     const TmFrame r = tm_match(a, b, f, cfg);
     size_t checked = 0, ties = 0;
     for (const TmPair& p : r.pairs) {
-        const TmFeature q{p.x, p.y};
+        const TmFeature q{static_cast<int>(p.x), static_cast<int>(p.y)};
         const TmArea ar = tm_area(q, cfg, a.size(), b.size());
         const cv::Rect roi(ar.sx0 + ar.u_lo, ar.sy0 + ar.v_lo, ar.u_hi - ar.u_lo + 8,
                            ar.v_hi - ar.v_lo + 8);

@@ -77,11 +77,6 @@ std::string reg_name(const hr::RegDesc& r) {
     return std::string(r.name);
 }
 
-bool readable(const hr::RegDesc& r) {
-    return r.access == hr::Access::kRO || r.access == hr::Access::kRW ||
-           r.access == hr::Access::kW1C;
-}
-
 // Bits of a RW register that software may set (SOFT_RESET is a pulse: it reads 0).
 uint32_t writable(const hr::RegDesc& r) {
     uint32_t m = hr::implemented_mask(r);

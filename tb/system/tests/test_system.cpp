@@ -100,7 +100,9 @@ TEST(SystemLockstep, SettingsChangingEveryFrame) {
             ASSERT_TRUE(r.pairs.has_value());
             EXPECT_TRUE(r.pairs->pairs.empty()) << "the matcher had no features of frame 5";
         }
-        if (k == 7) EXPECT_FALSE(r.pairs->pairs.empty());
+        if (k == 7) {
+            EXPECT_FALSE(r.pairs->pairs.empty());
+        }
     }
 }
 
