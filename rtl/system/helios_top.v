@@ -453,24 +453,27 @@ module helios_top #(
     .pass_o       (fp_pass)
   );
 
-  // Each frame Harris takes leaves its decision for the matcher and the queue here; the two
-  // feature consumers take it with that frame's first feature word. Four frames can be in
+  // Each frame Harris takes leaves its decision for the matcher and the queue here, and the
+  // queue's D (PQ_MIN_DIST) as it was at the frame's first pixel; the two feature consumers
+  // take them with that frame's first feature word, which comes lines later (a write of
+  // PQ_MIN_DIST in between is the next frame's, as for every setting). Four frames can be in
   // flight between the camera and Harris's last feature word.
   wire fp_pass_sof = fp_sof && fp_pass;
   wire feat_tm_dec, feat_pq_dec;
+  wire [10:0] feat_pq_dist;
   wire feat_pop;
   wire feat_empty;
 
   sync_fifo #(
-    .DATA_W    (2),
+    .DATA_W    (13),
     .DEPTH_LOG2(2)
   ) u_feat_decisions (
     .clk      (clk),
     .rst      (core_rst),
     .wr_en_i  (fp_pass_sof),
-    .wr_data_i({pq_run, tm_run}),
+    .wr_data_i({pq_min_dist, pq_run, tm_run}),
     .rd_en_i  (feat_pop),
-    .rd_data_o({feat_pq_dec, feat_tm_dec}),
+    .rd_data_o({feat_pq_dist, feat_pq_dec, feat_tm_dec}),
     .empty_o  (feat_empty),
     .full_o   (),
     .level_o  ()
@@ -782,7 +785,7 @@ module helios_top #(
     .m_axis_tready(1'b1),
     .m_axis_tlast (pq_out_last),
     .m_axis_tuser (pq_out_user),
-    .min_dist_i   (pq_min_dist),
+    .min_dist_i   (feat_pq_dist),
     .err_clear_i  (err_clear[REG_ERR_CLEAR_PQ_LSB]),
     .frame_err_o  (pq_err)
   );

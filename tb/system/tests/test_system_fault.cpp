@@ -456,6 +456,47 @@ TEST(SystemMidFrameSettings, MaskEnableClearedInMidFrameKeepsThisFramesMask) {
 
 namespace {
 
+// Soak seeds 2000216 and 2000532: PQ_MIN_DIST written while a frame streams in. The queue
+// samples D with its frame's first feature word, lines after the frame's first pixel, and took
+// the register as it was then: the write reached the frame it was written in. D now travels
+// with the frame's decisions from its first pixel (helios_top's u_feat_decisions), so the
+// frame keeps the old D and the next frame has the new one, as for every setting.
+TEST(SystemMidFrameSettings, PqMinDistWrittenInMidFrameIsTheNextFrames) {
+    RtlDeviceOptions o;
+    o.watchdog = 1'000'000;
+    RtlDevice rtl(o);
+    GoldenDevice golden;
+    hs::Settings s = settings(hs::FeatureSource::kPriorityQueue);
+    s.pq_min_dist = 2;
+    rtl.configure(s);
+    golden.configure(s);
+    lockstep(rtl, golden, 0, 0, "D = 2");
+    hs::Settings next = s;
+    next.pq_min_dist = 30;
+    rtl.configure_in_mid_frame(next);
+    {
+        // The write lands once half the frame's pixels are taken: a frame flat in its first 60 %
+        // has no feature word before it, so the old queue took the new D.
+        std::vector<uint16_t> f = scene(1);
+        std::fill(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(f.size() * 6 / 10), 0x8410);
+        const hs::HardwareFrame g = golden.process(f);
+        const hs::HardwareFrame r = rtl.process(f);
+        expect_same(g, r, true, g.status, "the frame of the write keeps D = 2");
+        // D matters on this frame: with D = 30 from its start its list would differ.
+        GoldenDevice with30;
+        with30.configure(next);
+        const hs::HardwareFrame g30 = with30.process(f);
+        ASSERT_TRUE(g.list.has_value() && g30.list.has_value());
+        EXPECT_NE(*g30.list, *g.list);
+    }
+    golden.configure(next);
+    lockstep(rtl, golden, 2, 3, "D = 30");
+}
+
+}  // namespace
+
+namespace {
+
 // Soak seed 6: tlast faults in a frame whose color mask is written. The mask writer took its
 // line ends from tlast, so an early one moved the rest of the mask and a missing one on the
 // last line kept the mask from completing (software waited for MASK_READY for ever); it frames
