@@ -462,9 +462,7 @@ namespace {
 // with the frame's decisions from its first pixel (helios_top's u_feat_decisions), so the
 // frame keeps the old D and the next frame has the new one, as for every setting.
 TEST(SystemMidFrameSettings, PqMinDistWrittenInMidFrameIsTheNextFrames) {
-    RtlDeviceOptions o;
-    o.watchdog = 1'000'000;
-    RtlDevice rtl(o);
+    RtlDevice rtl(MaskRig::options());
     GoldenDevice golden;
     hs::Settings s = settings(hs::FeatureSource::kPriorityQueue);
     s.pq_min_dist = 2;
