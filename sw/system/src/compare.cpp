@@ -137,16 +137,9 @@ void hardware(Diff& d, const HardwareFrame& a, const HardwareFrame& b) {
                    d.field("mask", i, uint32_t{x}, uint32_t{y});
                });
     });
-    d.field("status", "harris_frame_err", uint32_t{a.status.harris_frame_err},
-            uint32_t{b.status.harris_frame_err});
-    d.field("status", "tm_frame_err", uint32_t{a.status.tm_frame_err},
-            uint32_t{b.status.tm_frame_err});
-    d.field("status", "streak_frame_err", uint32_t{a.status.streak_frame_err},
-            uint32_t{b.status.streak_frame_err});
-    d.field("status", "tm_overflow", a.status.tm_overflow, b.status.tm_overflow);
-    d.field("status", "streak_dropped", a.status.streak_dropped, b.status.streak_dropped);
-    d.field("status", "top_err", uint32_t{a.status.top_err}, uint32_t{b.status.top_err});
-    d.field("status", "camera_err", a.status.camera_err, b.status.camera_err);
+    for_each_status_field([&](const char* name, auto field) {
+        d.field("status", name, uint32_t{a.status.*field}, uint32_t{b.status.*field});
+    });
 }
 
 void hover(Diff& d, const HoverRecord& a, const HoverRecord& b) {

@@ -128,17 +128,11 @@ std::string hex(uint32_t v) {
 // Every difference of two statuses, field by field.
 std::string diff_status(const hs::Status& want, const hs::Status& got) {
     std::string out;
-    const auto field = [&](const char* name, uint32_t w, uint32_t g) {
-        if (w != g)
-            out += std::string(" status.") + name + " " + hex(g) + " instead of " + hex(w) + ";";
-    };
-    field("harris_frame_err", want.harris_frame_err, got.harris_frame_err);
-    field("tm_frame_err", want.tm_frame_err, got.tm_frame_err);
-    field("streak_frame_err", want.streak_frame_err, got.streak_frame_err);
-    field("tm_overflow", want.tm_overflow, got.tm_overflow);
-    field("streak_dropped", want.streak_dropped, got.streak_dropped);
-    field("top_err", want.top_err, got.top_err);
-    field("camera_err", want.camera_err, got.camera_err);
+    hs::for_each_status_field([&](const char* name, auto field) {
+        if (want.*field != got.*field)
+            out += std::string(" status.") + name + " " + hex(got.*field) + " instead of " +
+                   hex(want.*field) + ";";
+    });
     return out;
 }
 

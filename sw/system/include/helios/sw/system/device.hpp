@@ -108,6 +108,19 @@ struct Status {
     friend bool operator==(const Status&, const Status&) = default;
 };
 
+// Every Status field with its name, in declaration order: f(name, &Status::field). Printing,
+// comparing and logging a Status go through this one list, so a new field is named here once.
+template <class F>
+constexpr void for_each_status_field(F&& f) {
+    f("harris_frame_err", &Status::harris_frame_err);
+    f("tm_frame_err", &Status::tm_frame_err);
+    f("streak_frame_err", &Status::streak_frame_err);
+    f("tm_overflow", &Status::tm_overflow);
+    f("streak_dropped", &Status::streak_dropped);
+    f("top_err", &Status::top_err);
+    f("camera_err", &Status::camera_err);
+}
+
 // What the hardware delivered for camera frame `index` (0-based).
 struct HardwareFrame {
     uint64_t index = 0;

@@ -176,10 +176,12 @@ namespace helios::sw::system {
 // GoogleTest's printer for a failed status comparison: each register by name, not the struct's
 // bytes (in which a streak drop count once passed for a matcher overflow).
 inline void PrintTo(const Status& s, std::ostream* os) {
-    *os << "{harris_frame_err " << unsigned{s.harris_frame_err} << ", tm_frame_err "
-        << unsigned{s.tm_frame_err} << ", streak_frame_err " << unsigned{s.streak_frame_err}
-        << ", tm_overflow " << s.tm_overflow << ", streak_dropped " << s.streak_dropped
-        << ", top_err " << s.top_err << ", camera_err " << s.camera_err << "}";
+    const char* sep = "{";
+    for_each_status_field([&](const char* name, auto field) {
+        *os << sep << name << " " << uint64_t{s.*field};
+        sep = ", ";
+    });
+    *os << "}";
 }
 
 }  // namespace helios::sw::system
