@@ -250,6 +250,91 @@ TEST(SystemInterrupts, RaiseMaskAndClear) {
     EXPECT_EQ(b.rd(hr::kCntFrames), 0u);
 }
 
+// docs/system.md, "Interrupts": a clear in the cycle of a new event leaves it set, for IRQ_STATUS
+// against its W1C write and for ERR_TOP against ERR_CLEAR.TOP. Which edge a bus write's clear
+// lands on depends on the bus, so instead of computing it the clear's write is started at every
+// cycle of a window around the event, one fresh bench per offset. A clear before the event
+// leaves it set, one after it clears it, and in between lies the one offset whose clear lands
+// with the event: under the rule the event's interrupt is raised on every offset, under the
+// other rule that offset alone loses it (and the window shows both outcomes, so it spans it).
+struct ClearSweep {
+    int offsets = 0;        // offsets tried
+    int raised = 0;         // offsets on which irq_o rose at some cycle
+    int kept = 0;           // offsets after which the cause (or error) still reads set
+    std::vector<int> lost;  // offsets on which irq_o never rose
+};
+
+// `event(b)` starts the event on a configured bench; `clear` is the write that clears it,
+// started `offset` cycles later; `cause` the IRQ_STATUS bit whose raise is watched, and `left`
+// reads what is still set after the run.
+template <class Event, class Left>
+ClearSweep sweep_clear(Event event, uint32_t clear_addr, uint32_t clear_data, uint32_t cause,
+                       Left left, int window) {
+    ClearSweep r;
+    for (int offset = 0; offset < window; ++offset) {
+        Bench b;
+        EXPECT_EQ(b.write(hr::kFrameWidth, 16), kAxiOkay);
+        EXPECT_EQ(b.write(hr::kFrameHeight, 8), kAxiOkay);
+        EXPECT_EQ(b.write(hr::kControl, 0), kAxiOkay) << "no core takes the frame";
+        EXPECT_EQ(b.write(hr::kIrqEnable, cause), kAxiOkay);
+        event(b);
+        bool rose = false;
+        for (int i = 0; i < offset; ++i) {
+            b.sim.tick();
+            rose = rose || b.sim.dut().irq_o;
+        }
+        b.bus.write(clear_addr, clear_data);
+        for (int i = 0; i < 400; ++i) {
+            b.sim.tick();
+            rose = rose || b.sim.dut().irq_o;
+        }
+        EXPECT_TRUE(b.camera.idle() && b.bus.idle() && b.bus.ok()) << b.bus.error();
+        ++r.offsets;
+        if (rose)
+            ++r.raised;
+        else
+            r.lost.push_back(offset);
+        if (left(b)) ++r.kept;
+    }
+    return r;
+}
+
+// A 16x8 frame from the camera; `bad_last` puts an extra tlast on pixel (5, 2) (EOL_EARLY, a
+// single error beat: the frame's geometry comes from FRAME_WIDTH, never from tlast).
+void push_camera_frame(Bench& b, bool bad_last) {
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 16; ++x)
+            b.camera.push({0x1234, x == 15 || (bad_last && x == 5 && y == 2), x == 0 && y == 0});
+}
+
+TEST(SystemInterrupts, W1cInTheCycleOfANewEventLeavesItSet) {
+    const uint32_t done = static_cast<uint32_t>(hr::IrqFrameDone::put(1));
+    const ClearSweep r =
+        sweep_clear([](Bench& b) { push_camera_frame(b, false); }, hr::kIrqStatus, done, done,
+                    [&](Bench& b) { return (b.rd(hr::kIrqStatus) & done) != 0; }, 200);
+    EXPECT_EQ(r.raised, r.offsets) << "FRAME_DONE lost to a W1C at offset " << r.lost.front();
+    EXPECT_GT(r.kept, 0) << "no W1C came before the frame's end: widen the window";
+    EXPECT_LT(r.kept, r.offsets) << "no W1C came after the frame's end: widen the window";
+}
+
+TEST(SystemRegisters, ErrClearInTheCycleOfANewErrorLeavesErrTopSet) {
+    const ClearSweep r = sweep_clear(
+        [](Bench& b) { push_camera_frame(b, true); }, hr::kErrClear,
+        static_cast<uint32_t>(hr::ErrClearTop::put(1)), static_cast<uint32_t>(hr::IrqError::put(1)),
+        [](Bench& b) {
+            EXPECT_EQ(b.rd(hr::kErrHarris) | b.rd(hr::kErrTm) | b.rd(hr::kErrStreak) |
+                          b.rd(hr::kErrPq) | b.rd(hr::kErrCam),
+                      0u)
+                << "only the top sees the frame, so ERROR comes from ERR_TOP alone";
+            return b.rd(hr::kErrTop) != 0;
+        },
+        200);
+    EXPECT_EQ(r.raised, r.offsets)
+        << "the camera error lost to ERR_CLEAR at offset " << r.lost.front();
+    EXPECT_GT(r.kept, 0) << "no clear came before the error: widen the window";
+    EXPECT_LT(r.kept, r.offsets) << "no clear came after the error: widen the window";
+}
+
 TEST(SystemUart, BytesReachTheLine) {
     Bench b;
     EXPECT_EQ(b.write(hr::kUartDiv, 16), kAxiOkay);
