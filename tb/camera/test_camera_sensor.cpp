@@ -318,4 +318,23 @@ TEST(SensorErrors, ClearInTheCycleOfANewErrorKeepsTheNewOne) {
     EXPECT_EQ(race->after_clear, race->raised) << "edge " << race->edge;
 }
 
+// The bad-frame and bad-line counts saturate at 65,535 instead of wrapping (docs/camera.md
+// section 2): 65,540 tiny frames, each with one short line, so both counts pass the limit,
+// against the golden model, whose counts are written from the same spec.
+TEST(SensorErrors, BadFrameAndLineCountsSaturate) {
+    constexpr int kFrames = 65'540;
+    const SensorTiming t{SensorTiming::kMinHblank, SensorTiming::kMinVblankRows};
+    Bench<Vcamera_sensor_if> b({1, 1}, {}, 1, {4, 2}, apply_size<Vcamera_sensor_if>);
+    b.push(blanking_samples(8), {4, 2});
+    const std::vector<hg::SensorSample> bad =
+        sensor_samples({images::noise(4, 2, 10, 1), SensorFault::kShortLine, 1, 1}, t, 1);
+    for (int i = 0; i < kFrames; ++i) b.push(bad, {4, 2});
+    const hg::SensorIfModel m = predict(b, 752, 480);
+    EXPECT_EQ(m.bad_frames(), 65'535u) << "the spec's limit";
+    EXPECT_EQ(m.bad_lines(), 65'535u);
+    ASSERT_TRUE(b.run(uint64_t{kFrames} * bad.size() + 10'000)) << b.scoreboard().summary();
+    HELIOS_ASSERT_SCOREBOARD(b.scoreboard());
+    expect_status(b.dut(), m);
+}
+
 }  // namespace

@@ -153,6 +153,11 @@ std::vector<hg::CameraBeat> beats_of(const std::vector<std::vector<uint16_t>>& l
     return out;
 }
 
+std::vector<std::vector<uint16_t>> with_short_line(std::vector<std::vector<uint16_t>> l) {
+    l[1].pop_back();
+    return l;
+}
+
 hg::SensorIfModel run(const std::vector<hg::SensorSample>& s, int w = 4, int h = 3) {
     hg::SensorIfModel m(16, 8, 10);
     m.sample({false, false, 0}, w, h);  // leaves the wait after reset
@@ -246,6 +251,25 @@ TEST(CameraSensorGolden, WaitsForFrameValidLowAfterReset) {
     EXPECT_EQ(m.bad_lines(), 0u);
     for (const hg::SensorSample& x : s) m.sample(x, 4, 3);
     EXPECT_EQ(m.out(), beats_of(lines_of(4, 3, 100), 12));
+}
+
+// docs/camera.md section 2: the bad-frame and bad-line counts stop at 65,535. Each of these
+// frames has one short line, so both counts go one past the limit, then three more.
+TEST(CameraSensorGolden, BadFrameAndLineCountsSaturate) {
+    std::vector<hg::SensorSample> one;
+    add_frame(one, with_short_line(lines_of(4, 3, 100)));
+    hg::SensorIfModel m(16, 8, 10);
+    m.sample({false, false, 0}, 4, 3);
+    for (int i = 0; i < 65'539; ++i) {
+        for (const hg::SensorSample& x : one) m.sample(x, 4, 3);
+        if (i == 65'533) {
+            ASSERT_EQ(m.bad_frames(), 65'534u) << "one below the limit";
+            ASSERT_EQ(m.bad_lines(), 65'534u);
+        }
+    }
+    EXPECT_EQ(m.bad_frames(), 65'535u);
+    EXPECT_EQ(m.bad_lines(), 65'535u);
+    EXPECT_EQ(m.frames(), 0u);
 }
 
 TEST(CameraSensorGolden, BadSizeUsesTheMaximumAndEightBitsDropTheLowBits) {
