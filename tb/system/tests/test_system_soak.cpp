@@ -39,14 +39,17 @@ using helios::tb::system::RtlDevice;
 using helios::tb::system::RtlDeviceOptions;
 
 // The matcher's feature FIFO (helios_top's FEAT_FIFO_LOG2 = 13) holds the features of a frame
-// while they wait for the next image, and the next frame's while the matcher drains them; with
-// a marker per frame, two frames of at most kNoFloodPixels pixels can never fill it, however
-// many features they carry. Floods (more features than that) are kept out of the soak unless
-// Options::floods is set: which of a flood's features find room depends on timing the golden
-// back end does not model (docs/tm.md section 4, "What a flood leaves"), so only the kept
-// pairs' subset relation can be checked then.
+// while they wait for the next image, and the next frame's while the matcher drains them. After
+// a camera fault that leaves a whole frame's features behind (a long frame, a tuser in mid-frame)
+// three frames' can wait: the one before the fault (its search may outlast a short bad frame),
+// the bad one's and the next. With a marker per frame, three frames of at most kNoFloodPixels
+// pixels can never fill it, however many features they carry (seed 3000035: two frames of
+// 4,094 pixels could, after two such faults in a row). Floods (more features than that) are kept
+// out of the soak unless Options::floods is set: which of a flood's features find room depends on
+// timing the golden back end does not model (docs/tm.md section 4, "What a flood leaves"), so only
+// the kept pairs' subset relation can be checked then.
 constexpr uint32_t kFeatFifoEntries = 1u << 13;
-constexpr int kNoFloodPixels = static_cast<int>(kFeatFifoEntries - 2) / 2;
+constexpr int kNoFloodPixels = static_cast<int>(kFeatFifoEntries - 3) / 3;
 // STREAK_DATA (helios_top's STREAK_FIFO_LOG2 = 10): software reads a frame's records once its
 // end is announced, so a frame with more records than this loses the excess (counted).
 constexpr size_t kStreakDataRecords = size_t{1} << 10;
@@ -406,7 +409,7 @@ private:
         // more than it has room for, so some may be lost (and counted); the pairs that join
         // them, next frame's, are then the golden ones with some taken out.
         const bool lossy_pairs = flood_;
-        flood_ = last_features_ + g.features + 2 > kFeatFifoEntries;
+        flood_ = last_features_ + g.features + 3 > kFeatFifoEntries;
         if (flood_ && !opt_.floods)
             throw std::logic_error("a feature flood with floods off (the frame size bound)");
         last_features_ = g.features;
