@@ -393,6 +393,29 @@ module camera_sensor_if #(
   assign size_w_o     = size_w_q;
   assign size_h_o     = size_h_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with a free sensor bus, sizes and consumer: the
+  // output beat is held, unchanged, until taken (the FIFO's own properties hold inside); the
+  // error and overflow flags stay set until cleared, and a clear keeps the errors of its own
+  // cycle; the bad-frame and bad-line counts never fall but on a clear, and one that stands at
+  // 65,535 stays there.
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_AXIS_HELD(m_axis_tvalid, m_axis_tready, {m_axis_tuser, m_axis_tlast, m_axis_tdata})
+  `HELIOS_FORMAL_STICKY(frame_err_o, err_clear_i)
+  `HELIOS_FORMAL_CLEAR_KEEPS(frame_err_o, err_clear_i, err_set)
+  `HELIOS_FORMAL_STICKY(overflow_o, err_clear_i)
+  `HELIOS_FORMAL_CLEAR_KEEPS(overflow_o, err_clear_i, lost)
+  always @(posedge clk) begin
+    if (f_past_valid && !$past(rst) && !rst && !$past(err_clear_i)) begin
+      assert (bad_frames_q >= $past(bad_frames_q));
+      assert (bad_lines_q >= $past(bad_lines_q));
+      if ($past(bad_frames_q) == COUNT_SAT) assert (bad_frames_q == COUNT_SAT);
+      if ($past(bad_lines_q) == COUNT_SAT) assert (bad_lines_q == COUNT_SAT);
+    end
+  end
+`endif
+
 endmodule
 
 `default_nettype wire

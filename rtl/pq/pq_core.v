@@ -222,6 +222,24 @@ module pq_core #(
   assign s_axis_tready = in_ready;
   assign frame_err_o   = err_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with free inputs: the output beat is held,
+  // unchanged, until taken; the output FIFO is never pushed full or popped empty; the error
+  // flags stay set until cleared, and a clear keeps the errors of its own cycle. BMC only: each
+  // frame end (a marker, or a cut) gives exactly one marker on m_axis.
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_AXIS_HELD(m_axis_tvalid, m_axis_tready, {m_axis_tuser, m_axis_tlast, m_axis_tdata})
+  `HELIOS_FORMAL_NO_PUSH_FULL(out_wr, out_full)
+  `HELIOS_FORMAL_NO_POP_EMPTY(out_rd, out_empty)
+  `HELIOS_FORMAL_STICKY(frame_err_o, err_clear_i)
+  `HELIOS_FORMAL_CLEAR_KEEPS(frame_err_o, err_clear_i, err_set)
+`ifdef FORMAL_BMC
+  `HELIOS_FORMAL_MARKERS(f_marks, end_go, m_axis_tvalid && m_axis_tready && m_axis_tlast,
+                         !rd_busy && !rd_tvalid && out_empty)
+`endif
+`endif
+
 endmodule
 
 `default_nettype wire
