@@ -54,7 +54,8 @@ if(HELIOS_COVERAGE)
 endif()
 target_compile_options(helios_verilator_rt PRIVATE -w)
 # Verilator's runtime is known to trip UBSan's alignment check while tracing; under
-# HELIOS_SANITIZE that one check is off for the runtime (and the models, below), nothing else.
+# HELIOS_SANITIZE that one check is off for the runtime, nothing else (the models, below, are
+# not instrumented).
 if(HELIOS_SANITIZE)
   target_compile_options(helios_verilator_rt PRIVATE -fno-sanitize=alignment)
 endif()
@@ -108,9 +109,12 @@ function(helios_core top)
         target_compile_options(${lib} PRIVATE -Wno-unused-parameter -Wno-unused-variable
                                               -Wno-sign-compare)
         target_link_libraries(${lib} PUBLIC helios_verilator_rt)
-        # The runtime's inline trace writers are compiled into the model too (see above).
+        # make sanitize checks the C++ written here (software, golden models, harness, tools)
+        # and the Verilator runtime; a model's C++ is Verilator's translation of the RTL, whose
+        # own checks are the simulations, so it is compiled without the sanitizers and without
+        # debug information (it is most of the build and of the run time).
         if(HELIOS_SANITIZE)
-            target_compile_options(${lib} PRIVATE -fno-sanitize=alignment)
+            target_compile_options(${lib} PRIVATE -fno-sanitize=all -g0)
         endif()
     endif()
 endfunction()
