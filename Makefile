@@ -85,7 +85,7 @@ sanitize: deps
 # then replays it in every regression run).
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS ?= link_stream pq_lists streak_words config image_input
+FUZZ_TARGETS ?= link_stream pq_lists streak_words config image_input calibration pair_words
 fuzz: deps
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DHELIOS_FUZZ=ON

@@ -7,7 +7,9 @@ set(helios_fuzz_targets
     "pq_lists|helios_sw_pq"
     "streak_words|helios_sw_color"
     "config|helios_cli_input"
-    "image_input|helios_cli_input")
+    "image_input|helios_cli_input"
+    "calibration|helios_sw_tracking"
+    "pair_words|helios_formats")
 foreach(t IN LISTS helios_fuzz_targets)
     string(REPLACE "|" ";" t "${t}")
     list(GET t 0 name)
