@@ -2,6 +2,7 @@
 // tm_core under faults: every broken pixel stream, a marker that finds its FIFO full, and resets in
 // the middle of an image, of a search and of a readout; afterwards every frame bit-exact.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "Vtm_core_p1.h"
 #include "helios/formats/framing.hpp"
 #include "helios/golden/tm.hpp"
+#include "helios/tb/clear_race.hpp"
 #include "helios/tb/gtest_support.hpp"
 #include "helios/tb/test_images.hpp"
 #include "tm_bench.hpp"
@@ -176,6 +178,24 @@ TEST(TmMarkerLost, OwedMarkersKeepFramesAlignedWithImages) {
     pulse_clear(bench);
     EXPECT_EQ(bench.dut().marker_lost_o, 0);
     EXPECT_EQ(bench.dut().overflow_count_o, 0u);
+}
+
+// A clear at the edge that raises marker_lost_o leaves it set (docs/framing.md section 2): the
+// stimulus above, cleared exactly when frame 1's marker finds the FIFO full.
+TEST(TmMarkerLost, ClearInTheCycleOfANewLossKeepsIt) {
+    const std::vector<cv::Mat> img = sequence(2);
+    const auto race = helios::tb::clear_on_the_raising_edge(
+        [&] {
+            auto b = std::make_unique<Bench>(StallConfig{}, 22, 1, FeatureRelease::Immediately);
+            b->push_image(img[0]);
+            b->push_features(flood_features());
+            b->push_features(features(1));
+            return b;
+        },
+        [](Bench& b) { return uint64_t{b.dut().marker_lost_o}; }, 100'000);
+    ASSERT_TRUE(race.has_value());
+    EXPECT_EQ(race->raised, 1u);
+    EXPECT_EQ(race->after_clear, race->raised) << "edge " << race->edge;
 }
 
 // A flood into a FIFO that holds nothing, while the frame's search image has not begun (so
