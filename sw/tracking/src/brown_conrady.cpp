@@ -47,6 +47,19 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::filesystem::path& file
                     const std::string& key) {
     const cv::FileNode node = fs[key];
     if (node.empty() || node.isNone()) fail(file, "missing key '" + key + "'");
+    // OpenCV allocates rows x cols before it reads the data: a corrupt size would be tens of
+    // gigabytes (fuzz_calibration found one), so the size is checked first. A calibration's
+    // matrices are 3x3 and at most 1x14.
+    constexpr int kMaxSide = 16;
+    const auto side = [&](const char* name) {
+        const cv::FileNode n = node.isMap() ? node[name] : cv::FileNode();
+        const int v = n.isInt() ? static_cast<int>(n) : 0;
+        if (v < 1 || v > kMaxSide)
+            fail(file, "key '" + key + "' is not an opencv-matrix of at most " +
+                           std::to_string(kMaxSide) + "x" + std::to_string(kMaxSide));
+    };
+    side("rows");
+    side("cols");
     cv::Mat m;
     try {
         node >> m;

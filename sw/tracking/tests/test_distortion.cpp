@@ -180,6 +180,7 @@ TEST(BrownConrady, BadFilesGiveOneLineErrors) {
     const auto nokey = dir / "nokey.yml";
     const auto shape = dir / "shape.yml";
     const auto rational = dir / "rational.yml";
+    const auto huge = dir / "huge.yml";
     write_file(garbage, "%YAML:1.0\n---\ncamera_matrix: [ 1, 2\n  : : {{{\n");
     write_file(nokey, "%YAML:1.0\n---\nimage_width: 640\n");
     write_file(shape,
@@ -190,12 +191,17 @@ TEST(BrownConrady, BadFilesGiveOneLineErrors) {
                "   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n"
                "distortion_coefficients: !!opencv-matrix\n   rows: 8\n   cols: 1\n   dt: d\n"
                "   data: [ 0.1, 0.01, 0., 0., 0., 0.2, 0., 0. ]\n");
+    // A size OpenCV would allocate before reading the data (fuzz_calibration: 48 GB).
+    write_file(huge,
+               "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 1000000000\n"
+               "   dt: d\n   data: [ 1. ]\n");
     const std::pair<std::filesystem::path, std::string> cases[] = {
         {missing, "no such file"},
         {garbage, "not valid OpenCV YAML"},
         {nokey, "missing key 'camera_matrix'"},
         {shape, "is not 3x3"},
         {rational, "rational/prism"},
+        {huge, "is not an opencv-matrix of at most 16x16"},
     };
     for (const auto& [file, expect] : cases) {
         const std::string msg = load_error(file);
