@@ -72,6 +72,18 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::filesystem::path& file
     return d;
 }
 
+// cv::Exception's what() spans several lines (file, line, function); keep the one that says
+// what is wrong.
+std::string one_line(const cv::Exception& e, const char* otherwise) {
+    std::string msg = e.err.empty() ? std::string(otherwise) : e.err;
+    for (char& c : msg)
+        if (c == '\n' || c == '\r') c = ' ';
+    return msg;
+}
+
+BrownConrady read_calibration(const cv::FileStorage& fs, const std::filesystem::path& file,
+                              const CalibrationKeys& keys);
+
 }  // namespace
 
 BrownConrady load_brown_conrady(const std::filesystem::path& file, const CalibrationKeys& keys) {
@@ -81,14 +93,22 @@ BrownConrady load_brown_conrady(const std::filesystem::path& file, const Calibra
         if (!fs.open(file.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
             fail(file, "not readable as OpenCV YAML");
     } catch (const cv::Exception& e) {
-        // cv::Exception's what() spans several lines (file, line, function); keep the one that
-        // says what is wrong.
-        std::string msg = e.err.empty() ? std::string("parse error") : e.err;
-        for (char& c : msg)
-            if (c == '\n' || c == '\r') c = ' ';
-        fail(file, "not valid OpenCV YAML (" + msg + ")");
+        fail(file, "not valid OpenCV YAML (" + one_line(e, "parse error") + ")");
     }
+    // OpenCV's readers assert on shapes they do not expect (a document that is not a map, a
+    // matrix node of the wrong kind): any of those is this file's fault, in one line
+    // (fuzz_calibration found a sequence at the top level).
+    try {
+        return read_calibration(fs, file, keys);
+    } catch (const cv::Exception& e) {
+        fail(file, "not an OpenCV calibration (" + one_line(e, "unreadable node") + ")");
+    }
+}
 
+namespace {
+
+BrownConrady read_calibration(const cv::FileStorage& fs, const std::filesystem::path& file,
+                              const CalibrationKeys& keys) {
     const cv::Mat K = read_matrix(fs, file, keys.camera_matrix);
     if (K.rows != 3 || K.cols != 3) fail(file, "'" + keys.camera_matrix + "' is not 3x3");
     const cv::Mat D = read_matrix(fs, file, keys.distortion);
@@ -129,5 +149,7 @@ BrownConrady load_brown_conrady(const std::filesystem::path& file, const Calibra
     bc.image_height = read_int(keys.height);
     return bc;
 }
+
+}  // namespace
 
 }  // namespace helios::sw

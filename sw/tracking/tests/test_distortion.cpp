@@ -181,6 +181,7 @@ TEST(BrownConrady, BadFilesGiveOneLineErrors) {
     const auto shape = dir / "shape.yml";
     const auto rational = dir / "rational.yml";
     const auto huge = dir / "huge.yml";
+    const auto sequence = dir / "sequence.yml";
     write_file(garbage, "%YAML:1.0\n---\ncamera_matrix: [ 1, 2\n  : : {{{\n");
     write_file(nokey, "%YAML:1.0\n---\nimage_width: 640\n");
     write_file(shape,
@@ -195,6 +196,8 @@ TEST(BrownConrady, BadFilesGiveOneLineErrors) {
     write_file(huge,
                "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 1000000000\n"
                "   dt: d\n   data: [ 1. ]\n");
+    // A document OpenCV parses but whose top level is not a map (fuzz_calibration).
+    write_file(sequence, "%YAML:1.0\n- 1\n- 2\n");
     const std::pair<std::filesystem::path, std::string> cases[] = {
         {missing, "no such file"},
         {garbage, "not valid OpenCV YAML"},
@@ -202,6 +205,7 @@ TEST(BrownConrady, BadFilesGiveOneLineErrors) {
         {shape, "is not 3x3"},
         {rational, "rational/prism"},
         {huge, "is not an opencv-matrix of at most 16x16"},
+        {sequence, "not an OpenCV calibration"},
     };
     for (const auto& [file, expect] : cases) {
         const std::string msg = load_error(file);
