@@ -155,4 +155,33 @@ void check_coverage(const json& c) {
             if (!m.contains(k)) throw std::runtime_error(std::string("coverage.json: no ") + k);
 }
 
+std::string render_coverage(const json& c) {
+    check_coverage(c);
+    const double floor = c.at("min_line_percent").get<double>();
+    Table tab({"module", "file", "line points", "line %", "toggle points", "toggle %"}, "llrrrr");
+    size_t below = 0, lines = 0, lines_hit = 0, toggles = 0, toggles_hit = 0;
+    for (const json& m : c.at("modules")) {
+        const size_t lp = m.at("line_points"), lh = m.at("line_hit");
+        const size_t tp = m.at("toggle_points"), th = m.at("toggle_hit");
+        const double lpc = lp ? 100.0 * static_cast<double>(lh) / static_cast<double>(lp) : 100.0;
+        const double tpc = tp ? 100.0 * static_cast<double>(th) / static_cast<double>(tp) : 100.0;
+        const bool low = lpc < floor;
+        below += low ? 1 : 0;
+        lines += lp;
+        lines_hit += lh;
+        toggles += tp;
+        toggles_hit += th;
+        tab.row({"`" + m.at("module").get<std::string>() + "`", m.at("file").get<std::string>(),
+                 std::to_string(lp), low ? "**" + fixed(lpc, 1) + "**" : fixed(lpc, 1),
+                 std::to_string(tp), fixed(tpc, 1)});
+    }
+    const auto pct = [](size_t hit, size_t all) {
+        return fixed(all ? 100.0 * static_cast<double>(hit) / static_cast<double>(all) : 100.0, 1);
+    };
+    return tab.str() + "\nAll modules: " + pct(lines_hit, lines) + " % of " +
+           std::to_string(lines) + " line points, " + pct(toggles_hit, toggles) + " % of " +
+           std::to_string(toggles) + " toggle points; " + std::to_string(below) +
+           " module(s) below the " + fixed(floor, 0) + " % line floor (bold).\n";
+}
+
 }  // namespace helios::reports

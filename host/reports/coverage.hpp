@@ -20,5 +20,7 @@ struct CoverageReport {
 CoverageReport summarize_coverage(const std::filesystem::path& dat,
                                   const std::filesystem::path& rtl_root, double min_line);
 void check_coverage(const nlohmann::json& coverage);
+// The per-module table of docs/performance.md's generated region "coverage".
+std::string render_coverage(const nlohmann::json& coverage);
 
 }  // namespace helios::reports

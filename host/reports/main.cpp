@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
                                                       {"coverage", "coverage"}};
     CLI::App* render = app.add_subcommand(
         "render", "replace a page's generated region with the tables of a report");
-    render->add_option("--kind", kind, "resources, profile or simspeed")
+    render->add_option("--kind", kind, "resources, profile, simspeed or coverage")
         ->required()
         ->check(CLI::IsMember(kinds));
     render->add_option("--in", in, "the report (JSON)")->required();
@@ -72,10 +72,10 @@ int main(int argc, char** argv) {
             std::printf("helios_report: wrote %s\n", out.c_str());
         } else if (*render) {
             const json j = hr::read_json(in);
-            if (kind == "coverage") throw std::runtime_error("coverage has no docs region");
-            const std::string body = kind == "resources" ? hr::render_resources(j)
-                                     : kind == "profile" ? hr::render_profile(j)
-                                                         : hr::render_simspeed(j);
+            const std::string body = kind == "resources"  ? hr::render_resources(j)
+                                     : kind == "profile"  ? hr::render_profile(j)
+                                     : kind == "coverage" ? hr::render_coverage(j)
+                                                          : hr::render_simspeed(j);
             hr::write_text(page, hr::replace_region(hr::read_text(page), kind, body));
             // The PE sweep as columns for scripts/plot-tm-pe, beside the report.
             if (kind == "profile") {

@@ -79,6 +79,13 @@ TEST(ReportCoverage, PerModuleAcrossInstances) {
     ASSERT_EQ(r.below.size(), 1u);
     EXPECT_NE(r.text.find("m: 12"), std::string::npos) << r.text;
     EXPECT_NO_THROW(hr::check_coverage(r.json));
+    // The docs' table: the module at 50.0 %, in bold below the floor, and the totals.
+    const std::string page = hr::render_coverage(r.json);
+    EXPECT_NE(page.find("| `m` | rtl/a/m.v | 2 | **50.0** | 1 | 100.0 |"), std::string::npos)
+        << page;
+    EXPECT_NE(page.find("50.0 % of 2 line points, 100.0 % of 1 toggle points; 1 module(s) below"),
+              std::string::npos)
+        << page;
     std::filesystem::remove_all(dir);
 }
 
