@@ -171,8 +171,9 @@ std::string render_coverage(const json& c) {
         lines_hit += lh;
         toggles += tp;
         toggles_hit += th;
-        tab.row({"`" + m.at("module").get<std::string>() + "`", m.at("file").get<std::string>(),
-                 std::to_string(lp), low ? "**" + fixed(lpc, 1) + "**" : fixed(lpc, 1),
+        tab.row({std::string("`").append(m.at("module").get<std::string>()).append("`"),
+                 m.at("file").get<std::string>(), std::to_string(lp),
+                 low ? std::string("**").append(fixed(lpc, 1)).append("**") : fixed(lpc, 1),
                  std::to_string(tp), fixed(tpc, 1)});
     }
     const auto pct = [](size_t hit, size_t all) {
