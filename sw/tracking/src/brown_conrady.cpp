@@ -92,16 +92,26 @@ BrownConrady load_brown_conrady(const std::filesystem::path& file, const Calibra
     try {
         if (!fs.open(file.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
             fail(file, "not readable as OpenCV YAML");
+    } catch (const CalibrationError&) {
+        throw;
     } catch (const cv::Exception& e) {
         fail(file, "not valid OpenCV YAML (" + one_line(e, "parse error") + ")");
+    } catch (const std::exception& e) {
+        // OpenCV's parser can also fail with a standard exception (fuzz_calibration: a
+        // std::length_error from a corrupt scalar).
+        fail(file, std::string("not valid OpenCV YAML (") + e.what() + ")");
     }
     // OpenCV's readers assert on shapes they do not expect (a document that is not a map, a
     // matrix node of the wrong kind): any of those is this file's fault, in one line
     // (fuzz_calibration found a sequence at the top level).
     try {
         return read_calibration(fs, file, keys);
+    } catch (const CalibrationError&) {
+        throw;
     } catch (const cv::Exception& e) {
         fail(file, "not an OpenCV calibration (" + one_line(e, "unreadable node") + ")");
+    } catch (const std::exception& e) {
+        fail(file, std::string("not an OpenCV calibration (") + e.what() + ")");
     }
 }
 
