@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -52,8 +53,8 @@ std::vector<Point> parse_dat(const std::string& text, const std::string& file) {
 }
 
 struct Tally {
-    // Key of a point across instances (file, line, column, comment): covered when any
-    // instance hit it.
+    // Key of a point across instances and parameterisations (file, line, column, comment):
+    // covered when any of them hit it.
     std::map<std::tuple<std::string, int, std::string, std::string>, uint64_t> points;
     size_t total() const { return points.size(); }
     size_t hit() const {
@@ -67,10 +68,33 @@ std::string relative(const std::string& file, const std::string& rtl_root) {
     return at == std::string::npos ? file : "rtl" + file.substr(at + rtl_root.size());
 }
 
+std::map<std::pair<std::string, int>, std::string> read_waivers(const std::filesystem::path& f) {
+    std::map<std::pair<std::string, int>, std::string> w;
+    if (f.empty()) return w;
+    std::istringstream in(read_text(f));
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        if (line.empty() || line[0] == '#') continue;
+        const size_t colon = line.find(':'), space = line.find(' ');
+        int at = 0;
+        if (colon == std::string::npos || space == std::string::npos || space < colon ||
+            (at = std::atoi(line.substr(colon + 1, space - colon - 1).c_str())) <= 0)
+            throw std::runtime_error(f.string() + ":" + std::to_string(n) +
+                                     ": not '<file>:<line> <reason>'");
+        w[{line.substr(0, colon), at}] = line.substr(space + 1);
+    }
+    return w;
+}
+
 }  // namespace
 
 CoverageReport summarize_coverage(const std::filesystem::path& dat,
-                                  const std::filesystem::path& rtl_root, double min_line) {
+                                  const std::filesystem::path& rtl_root, double min_line,
+                                  const std::filesystem::path& waivers) {
+    const auto waived = read_waivers(waivers);
+    std::set<std::pair<std::string, int>> used;
     const std::vector<Point> points = parse_dat(read_text(dat), dat.string());
     if (points.empty()) throw std::runtime_error(dat.string() + ": no coverage points");
     std::string root = std::filesystem::weakly_canonical(rtl_root).string();
@@ -82,10 +106,14 @@ CoverageReport summarize_coverage(const std::filesystem::path& dat,
         const std::string& pg = page->second;
         const size_t slash = pg.find('/');
         if (slash == std::string::npos) continue;
-        const std::string kind = pg.substr(0, slash), module = pg.substr(slash + 1);
+        const std::string kind = pg.substr(0, slash);
         const std::string file = p.keys.count("f") ? p.keys.at("f") : "";
         // Only the RTL's own modules: test benches and Verilator's internals are not reported.
         if (file.find(root) == std::string::npos) continue;
+        // One module per file, named after it: every parameterisation Verilator gives a name of
+        // its own (camera_sensor_if__W280, ...) counts as the module, so a line hit in any of
+        // them is hit.
+        const std::string module = std::filesystem::path(file).stem().string();
         const int l = p.keys.count("l") ? std::stoi(p.keys.at("l")) : 0;
         const std::string col = p.keys.count("n") ? p.keys.at("n") : "";
         const std::string what = p.keys.count("o") ? p.keys.at("o") : "";
@@ -94,6 +122,13 @@ CoverageReport summarize_coverage(const std::filesystem::path& dat,
                    : kind == "v_toggle" ? &toggle[module]
                                         : nullptr;
         if (!t) continue;
+        if (t == &line[module]) {
+            const std::pair<std::string, int> at{std::get<0>(key), l};
+            if (waived.count(at)) {
+                used.insert(at);
+                continue;
+            }
+        }
         t->points[key] += p.count;
         file_of[module] = relative(file, root);
     }
@@ -131,18 +166,31 @@ CoverageReport summarize_coverage(const std::filesystem::path& dat,
             uncovered += "\n";
         }
     }
+    std::string waived_text;
+    json waived_json = json::array();
+    for (const auto& [at, why] : waived) {
+        if (!used.count(at))
+            throw std::runtime_error(waivers.string() + ": " + at.first + ":" +
+                                     std::to_string(at.second) + " matches no line point");
+        waived_text += at.first + ":" + std::to_string(at.second) + " " + why + "\n";
+        waived_json.push_back({{"file", at.first}, {"line", at.second}, {"reason", why}});
+    }
     r.text =
         "Verilator line and toggle coverage of the whole regression (make coverage), per "
         "module; a point counts as hit when any instance hit it.\n\n" +
         tab.str() + "\nLines never reached (module: line numbers in its file):\n" +
-        (uncovered.empty() ? std::string("none\n") : uncovered);
+        (uncovered.empty() ? std::string("none\n") : uncovered) +
+        "\nWaived (left out of the figures):\n" +
+        (waived_text.empty() ? std::string("none\n") : waived_text);
     if (!r.below.empty()) {
         r.text += "\nBelow " + fixed(min_line, 0) + " % line coverage:";
         for (const auto& m : r.below) r.text += " " + m;
         r.text += "\n";
     }
-    r.json = {
-        {"schema", "helios-coverage/1"}, {"min_line_percent", min_line}, {"modules", modules}};
+    r.json = {{"schema", "helios-coverage/1"},
+              {"min_line_percent", min_line},
+              {"modules", modules},
+              {"waived", waived_json}};
     return r;
 }
 

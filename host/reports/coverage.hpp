@@ -16,9 +16,13 @@ struct CoverageReport {
     std::vector<std::string> below;  // modules under the line-coverage floor
 };
 
-// Points of files under rtl_root only, grouped by module (one module per file).
+// Points of files under rtl_root only, grouped by module (one module per file). `waivers`
+// (optional) lists lines no test can reach, one "rtl/<file>:<line> <reason>" a line ('#'
+// comments): their line points leave the figures and are listed with the reason; a waiver
+// that matches no point is an error, so none outlives its line.
 CoverageReport summarize_coverage(const std::filesystem::path& dat,
-                                  const std::filesystem::path& rtl_root, double min_line);
+                                  const std::filesystem::path& rtl_root, double min_line,
+                                  const std::filesystem::path& waivers = {});
 void check_coverage(const nlohmann::json& coverage);
 // The per-module table of docs/performance.md's generated region "coverage".
 std::string render_coverage(const nlohmann::json& coverage);

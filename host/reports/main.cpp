@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
     cov->add_option("--rtl", rtl, "the rtl/ directory (only its modules are reported)")->required();
     cov->add_option("--out", out, "coverage.txt to write")->required();
     cov->add_option("--json", json_out, "coverage.json to write")->required();
+    std::string waivers;
+    cov->add_option("--waivers", waivers, "lines no test can reach, with the reason");
     cov->add_option("--min-line", min_line, "line coverage every module must reach (%)")
         ->capture_default_str();
 
@@ -88,7 +90,7 @@ int main(int argc, char** argv) {
             std::printf("helios_report: %s region of %s regenerated from %s\n", kind.c_str(),
                         page.c_str(), in.c_str());
         } else if (*cov) {
-            const hr::CoverageReport r = hr::summarize_coverage(dat, rtl, min_line);
+            const hr::CoverageReport r = hr::summarize_coverage(dat, rtl, min_line, waivers);
             hr::write_text(out, r.text);
             hr::write_text(json_out, r.json.dump(2) + "\n");
             std::printf("helios_report: wrote %s and %s\n", out.c_str(), json_out.c_str());

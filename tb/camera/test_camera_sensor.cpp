@@ -254,6 +254,58 @@ TEST(SensorOverflow, ALostPixelCutsItsFrame) {
     EXPECT_EQ(b.dut().frames_o, 3);
 }
 
+// The pixel lost to a full FIFO may be its frame's last: the frame is then cut like any other,
+// neither counted nor ended on m_axis (docs/camera.md section 2). A 150-cycle stop
+// of the consumer is swept over the end of frame 2, one bench per start, so that one start
+// loses exactly that last pixel; on every start that loses a pixel, two frames are whole and
+// the third a strict prefix without its end.
+TEST(SensorOverflow, ALostLastPixelSpoilsItsFrame) {
+    const SensorTiming t{SensorTiming::kMinHblank, SensorTiming::kMinVblankRows};
+    std::vector<std::vector<hg::SensorSample>> frames;
+    for (int k = 0; k < 3; ++k)
+        frames.push_back(
+            sensor_samples({images::noise(16, 8, 10, static_cast<uint64_t>(k))}, t, 9));
+    const uint64_t end2 = 8 + frames[0].size() + frames[1].size();
+    bool last_lost = false;
+    int losing = 0;
+    for (uint64_t stop = end2 - 300; stop < end2 + 40; ++stop) {
+        Bench<Vcamera_sensor_if_small> b({1, 1}, {}, 1, {16, 8},
+                                         apply_size<Vcamera_sensor_if_small>, false);
+        b.push(blanking_samples(8), {16, 8});
+        for (const auto& f : frames) b.push(f, {16, 8});
+        ReadyGate<Vcamera_sensor_if_small> gate(b.dut(), stop, stop + 150);
+        b.add(gate);
+        ASSERT_TRUE(b.run(20000)) << "stop at " << stop;
+        if (b.dut().overflow_o == 0) continue;
+        ++losing;
+        SCOPED_TRACE("stop at " + std::to_string(stop));
+        EXPECT_EQ(b.dut().frames_o, 2);
+        EXPECT_EQ(b.dut().bad_frames_o, 1);
+        // The frames as delivered, split at their tuser beats: all whole but one prefix.
+        const std::vector<Beat>& got = b.sink().beats();
+        std::vector<size_t> starts;
+        for (size_t i = 0; i < got.size(); ++i)
+            if (got[i].user) starts.push_back(i);
+        ASSERT_EQ(starts.size(), 3u);
+        ASSERT_EQ(starts[0], 0u);
+        starts.push_back(got.size());
+        int short_frames = 0;
+        for (size_t f = 0; f < 3; ++f) {
+            const size_t len = starts[f + 1] - starts[f];
+            if (len == 128) continue;
+            ++short_frames;
+            ASSERT_LT(len, 128u);
+            size_t lasts = 0;
+            for (size_t i = starts[f]; i < starts[f + 1]; ++i) lasts += got[i].last ? 1 : 0;
+            EXPECT_EQ(lasts, len / 16) << "only the whole lines of the prefix end";
+            if (len == 127) last_lost = true;
+        }
+        EXPECT_EQ(short_frames, 1);
+    }
+    EXPECT_GT(losing, 0);
+    EXPECT_TRUE(last_lost) << "no start lost exactly frame 2's last pixel: move the window";
+}
+
 // Out of reset in the middle of a frame: that frame is ignored, nothing is flagged, the next one
 // is delivered.
 TEST(SensorReset, JoinsAtTheNextFrameStart) {

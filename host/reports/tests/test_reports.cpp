@@ -56,15 +56,17 @@ TEST(ReportNumbers, Grouping) {
     EXPECT_EQ(hr::percent(19236, 50560), "38.0 %");
 }
 
-// A merged coverage file of two instances of one module: a point hit in one instance is hit.
+// A merged coverage file of two instances of one module, one of them a parameterisation with a
+// name of its own (m__P2): a point hit in either is hit, and both count as module m.
 TEST(ReportCoverage, PerModuleAcrossInstances) {
     const auto dir = std::filesystem::temp_directory_path() / "helios_report_cov";
     std::filesystem::create_directories(dir / "rtl");
     const std::string rtl = std::filesystem::weakly_canonical(dir / "rtl").string();
     auto point = [&](const char* kind, int line, const char* what, const char* inst, int count) {
-        return std::string("C '\001t\002x\001page\002") + kind + "/m\001f\002" + rtl + "/a/m.v" +
-               "\001l\002" + std::to_string(line) + "\001n\0020\001o\002" + what + "\001h\002" +
-               inst + "' " + std::to_string(count) + "\n";
+        const char* name = std::string(inst) == "top.u1" ? "/m__P2" : "/m";
+        return std::string("C '\001t\002x\001page\002") + kind + name + "\001f\002" + rtl +
+               "/a/m.v" + "\001l\002" + std::to_string(line) + "\001n\0020\001o\002" + what +
+               "\001h\002" + inst + "' " + std::to_string(count) + "\n";
     };
     const std::string dat =
         "# SystemC::Coverage-3\n" + point("v_line", 10, "block", "top.u0", 0) +
@@ -86,6 +88,16 @@ TEST(ReportCoverage, PerModuleAcrossInstances) {
     EXPECT_NE(page.find("50.0 % of 2 line points, 100.0 % of 1 toggle points; 1 module(s) below"),
               std::string::npos)
         << page;
+    // A waiver takes line 12 out of the figures and lists it; one that matches no point fails.
+    std::ofstream(dir / "waivers") << "# why\nrtl/a/m.v:12 unreachable\n";
+    const hr::CoverageReport w =
+        hr::summarize_coverage(dir / "cov.dat", dir / "rtl", 90.0, dir / "waivers");
+    EXPECT_EQ(w.json["modules"][0]["line_points"], 1);
+    EXPECT_TRUE(w.below.empty());
+    EXPECT_NE(w.text.find("rtl/a/m.v:12 unreachable"), std::string::npos) << w.text;
+    std::ofstream(dir / "stale") << "rtl/a/m.v:99 gone\n";
+    EXPECT_THROW(hr::summarize_coverage(dir / "cov.dat", dir / "rtl", 90.0, dir / "stale"),
+                 std::runtime_error);
     std::filesystem::remove_all(dir);
 }
 
