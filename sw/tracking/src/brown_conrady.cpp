@@ -72,13 +72,25 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::filesystem::path& file
     return d;
 }
 
-// cv::Exception's what() spans several lines (file, line, function); keep the one that says
-// what is wrong.
-std::string one_line(const cv::Exception& e, const char* otherwise) {
-    std::string msg = e.err.empty() ? std::string(otherwise) : e.err;
-    for (char& c : msg)
-        if (c == '\n' || c == '\r') c = ' ';
-    return msg;
+// OpenCV fails on a bad file in several ways: its parser and its readers assert
+// (cv::Exception, whose what() spans several lines: file, line, function; fuzz_calibration found
+// one on a top level that is not a map), and its parser can throw a standard exception too
+// (fuzz_calibration: std::length_error from a corrupt scalar). Each is this file's fault, in one
+// line: `what` and the line of the exception that says what is wrong.
+template <class F>
+auto file_faults(const std::filesystem::path& file, const char* what, F&& f) {
+    try {
+        return f();
+    } catch (const CalibrationError&) {
+        throw;
+    } catch (const cv::Exception& e) {
+        std::string msg = e.err.empty() ? std::string("unreadable") : e.err;
+        for (char& c : msg)
+            if (c == '\n' || c == '\r') c = ' ';
+        fail(file, std::string(what) + " (" + msg + ")");
+    } catch (const std::exception& e) {
+        fail(file, std::string(what) + " (" + e.what() + ")");
+    }
 }
 
 BrownConrady read_calibration(const cv::FileStorage& fs, const std::filesystem::path& file,
@@ -89,30 +101,12 @@ BrownConrady read_calibration(const cv::FileStorage& fs, const std::filesystem::
 BrownConrady load_brown_conrady(const std::filesystem::path& file, const CalibrationKeys& keys) {
     if (!std::filesystem::is_regular_file(file)) fail(file, "no such file");
     cv::FileStorage fs;
-    try {
+    file_faults(file, "not valid OpenCV YAML", [&] {
         if (!fs.open(file.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
             fail(file, "not readable as OpenCV YAML");
-    } catch (const CalibrationError&) {
-        throw;
-    } catch (const cv::Exception& e) {
-        fail(file, "not valid OpenCV YAML (" + one_line(e, "parse error") + ")");
-    } catch (const std::exception& e) {
-        // OpenCV's parser can also fail with a standard exception (fuzz_calibration: a
-        // std::length_error from a corrupt scalar).
-        fail(file, std::string("not valid OpenCV YAML (") + e.what() + ")");
-    }
-    // OpenCV's readers assert on shapes they do not expect (a document that is not a map, a
-    // matrix node of the wrong kind): any of those is this file's fault, in one line
-    // (fuzz_calibration found a sequence at the top level).
-    try {
-        return read_calibration(fs, file, keys);
-    } catch (const CalibrationError&) {
-        throw;
-    } catch (const cv::Exception& e) {
-        fail(file, "not an OpenCV calibration (" + one_line(e, "unreadable node") + ")");
-    } catch (const std::exception& e) {
-        fail(file, std::string("not an OpenCV calibration (") + e.what() + ")");
-    }
+    });
+    return file_faults(file, "not an OpenCV calibration",
+                       [&] { return read_calibration(fs, file, keys); });
 }
 
 namespace {
