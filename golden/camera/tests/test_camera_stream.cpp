@@ -199,8 +199,8 @@ TEST(CameraSensorGolden, EachFaultCutsItsFrameOnly) {
     };
     const std::vector<Case> cases = {
         // Line 1 has 3 pixels: its first three went out before the short line ended.
-        {"short line", with(lines_of(4, 3, 100), [](auto& l) { l[1].pop_back(); }), true, 7,
-         hfr::kErrEolEarly, 1, 1, 4, 3},
+        {"short line", with_short_line(lines_of(4, 3, 100)), true, 7, hfr::kErrEolEarly, 1, 1, 4,
+         3},
         // Line 1 has 5 pixels: its kept 4th pixel is dropped at the 5th.
         {"long line", with(lines_of(4, 3, 100), [](auto& l) { l[1].push_back(9); }), true, 7,
          hfr::kErrEolLate, 1, 1, 4, 3},

@@ -405,8 +405,6 @@ TEST(SystemOverflow, MatcherFeatureFloodCountedAndTheNextFramesExact) {
     lockstep(rtl, fresh, 7, 8, "after the soft reset", big);
 }
 
-}  // namespace
-
 // Both back ends with the colour mask on, and a watchdog that fails a hang within 1 M cycles
 // rather than the default 20 M.
 struct MaskRig {
@@ -424,8 +422,6 @@ struct MaskRig {
     GoldenDevice golden;
     hs::Settings s = settings();
 };
-
-namespace {
 
 // Soak seed 5: CONTROL.MASK_EN cleared while a frame streams in. The mask writer sampled the
 // enable with the frame's first pixel, so that frame's mask is written and announced; the next
@@ -451,10 +447,6 @@ TEST(SystemMidFrameSettings, MaskEnableClearedInMidFrameKeepsThisFramesMask) {
     golden.configure(off);
     lockstep(rtl, golden, 2, 3, "mask off");
 }
-
-}  // namespace
-
-namespace {
 
 // Soak seeds 2000216 and 2000532: PQ_MIN_DIST written while a frame streams in. The queue
 // samples D with its frame's first feature word, lines after the frame's first pixel, and took
@@ -490,10 +482,6 @@ TEST(SystemMidFrameSettings, PqMinDistWrittenInMidFrameIsTheNextFrames) {
     golden.configure(next);
     lockstep(rtl, golden, 2, 3, "D = 30");
 }
-
-}  // namespace
-
-namespace {
 
 // Soak seed 6: tlast faults in a frame whose color mask is written. The mask writer took its
 // line ends from tlast, so an early one moved the rest of the mask and a missing one on the
