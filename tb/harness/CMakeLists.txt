@@ -16,6 +16,7 @@ target_link_libraries(helios_vectors PUBLIC helios_data opencv_core PRIVATE open
 # Bench base, the scoreboard, traces, cycle accounting and the shared test images. It links only
 # the Verilator runtime: each test links the models it drives.
 add_library(helios_tb STATIC
+    src/context.cpp
     src/coverage.cpp
     src/cycles.cpp
     src/format.cpp

@@ -31,6 +31,12 @@ concept ClockedModel = requires(M m, VerilatedFstC* fst) {
     m.trace(fst, 99);
 };
 
+// Makes ctx the calling thread's Verilator context (RTL $finish/$stop report to it; with several
+// Sims alive in one thread it must be the one being clocked). Out of line on purpose: inlined
+// into a large test body, GCC 12's UBSan null check on the address of the runtime's extern
+// thread_local (Verilated::t_s) fires on a valid address at -O2 (docs/robustness.md, section 6).
+void make_current(VerilatedContext& ctx);
+
 #ifdef HELIOS_COVERAGE
 // A coverage build (HELIOS_COVERAGE=ON) writes each model's counts to a file of its own in
 // $HELIOS_COVERAGE_DIR (default: the working directory), merged by scripts/coverage.
@@ -58,7 +64,7 @@ public:
     }
 
     ~Sim() {
-        Verilated::threadContextp(ctx_.get());
+        make_current(*ctx_);
         // Close first: an ASSERT_* that returns early must still leave a complete FST file.
         close_trace();
         model_->final();
@@ -95,9 +101,7 @@ public:
     }
 
     void tick() {
-        // RTL $finish/$stop report to the thread's context; with several Sims alive in one thread
-        // that must be this one.
-        Verilated::threadContextp(ctx_.get());
+        make_current(*ctx_);
         model_->eval();  // inputs may have been poked since the last eval
         cycle_edges();
     }
@@ -124,7 +128,7 @@ public:
         for (uint64_t i = 0; i < max_cycles; ++i) {
             if (done()) return true;
             if (ctx_->gotFinish()) return false;
-            Verilated::threadContextp(ctx_.get());
+            make_current(*ctx_);
             if (i == 0) model_->eval();
             cycle_edges();
         }
