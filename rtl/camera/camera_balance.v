@@ -58,14 +58,13 @@ module camera_balance #(
     end
   end
 
-  // The gain of channel c ({R, G, B} order as in the tdata word).
-  function [11:0] gain_of(input [35:0] g, input integer c);
-    begin
-      if (c == CAM_RGB_R)      gain_of = g[35:24];
-      else if (c == CAM_RGB_G) gain_of = g[23:12];
-      else                     gain_of = g[11:0];
-    end
-  endfunction
+  // The gain of each channel, indexed like the tdata word's channels (CAM_RGB_*). Wires, not a
+  // function called in the loop below: Verilator 5.006 counts a function's line-coverage points
+  // with the argument of its previous call, so one branch would never count.
+  wire [11:0] gain_ch [0:2];
+  assign gain_ch[CAM_RGB_R] = gains[35:24];
+  assign gain_ch[CAM_RGB_G] = gains[23:12];
+  assign gain_ch[CAM_RGB_B] = gains[11:0];
 
   // Stage 1: the three products.
   reg           s1_valid_q;
@@ -77,7 +76,7 @@ module camera_balance #(
   always @(posedge clk) begin
     if (ce) begin
       for (ch = 0; ch < 3; ch = ch + 1) begin
-        prod_q[ch] <= s_axis_tdata[ch*DATA_W +: DATA_W] * gain_of(gains, ch);
+        prod_q[ch] <= s_axis_tdata[ch*DATA_W +: DATA_W] * gain_ch[ch];
       end
       s1_last_q <= s_axis_tlast;
       s1_user_q <= s_axis_tuser;

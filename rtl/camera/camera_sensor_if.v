@@ -125,6 +125,7 @@ module camera_sensor_if #(
   reg [4:0]        err_set;
   reg              bad_frame_inc;
   reg              bad_line_inc;
+  reg              frame_end_ok;  // the frame ends whole here, if its last pixel goes in
   reg              frame_done;
   reg              push;
   reg [DATA_W-1:0] push_data;
@@ -162,6 +163,7 @@ module camera_sensor_if #(
     err_set       = 5'b00000;
     bad_frame_inc = 1'b0;
     bad_line_inc  = 1'b0;
+    frame_end_ok  = 1'b0;
     frame_done    = 1'b0;
     push          = 1'b0;
     push_data     = hold_data_q;
@@ -211,11 +213,11 @@ module camera_sensor_if #(
           size_h_d = lines_sat_h;
           if (state_d == S_FRAME) begin
             if ((lines_q == {1'b0, h_q}) && hold_d && !lv_q) begin
-              push       = 1'b1;
-              push_data  = hold_data_q;
-              push_last  = 1'b1;
-              push_user  = hold_user_q;
-              frame_done = 1'b1;
+              push         = 1'b1;
+              push_data    = hold_data_q;
+              push_last    = 1'b1;
+              push_user    = hold_user_q;
+              frame_end_ok = 1'b1;
             end else begin
               err_set[FRAME_ERR_SOF_EARLY_LSB] = 1'b1;
               bad_frame_inc = 1'b1;
@@ -294,10 +296,13 @@ module camera_sensor_if #(
         end
 
         // A pixel lost to a full FIFO cuts its frame (or spoils the one it would have ended).
+        // No branch below assigns its own condition: Verilator 5.006 evaluates a line-coverage
+        // point's condition after the branch's statements, so such a branch never counts
+        // (docs/performance.md, coverage).
         lost = push && !fifo_ready;
+        frame_done = frame_end_ok && !lost;
         if (lost) begin
-          if (frame_done) begin
-            frame_done    = 1'b0;
+          if (frame_end_ok) begin
             bad_frame_inc = 1'b1;
           end else if (state_d == S_FRAME) begin
             state_d       = S_CUT;
