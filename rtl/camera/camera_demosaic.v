@@ -197,6 +197,15 @@ module camera_demosaic #(
   assign m_axis_tlast  = out_last_q;
   assign m_axis_tuser  = out_user_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` (docs/robustness.md) with a free input stream, sizes, pattern and
+  // consumer: the output beat is held, unchanged, until taken (the controller's flag properties
+  // hold inside).
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_AXIS_HELD(m_axis_tvalid, m_axis_tready, {m_axis_tuser, m_axis_tlast, m_axis_tdata})
+`endif
+
 endmodule
 
 `default_nettype wire

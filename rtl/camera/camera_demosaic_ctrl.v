@@ -242,6 +242,15 @@ module camera_demosaic_ctrl #(
           item_last_o, item_fresh_o, item_keep_o} = item_tag_q;
   assign frame_err_o    = err_q;
 
+`ifdef FORMAL
+  // Proven by `make formal` inside camera_demosaic's job (docs/robustness.md): the error flags
+  // stay set until cleared, and a clear keeps the errors of its own cycle.
+  `include "helios_formal.vh"
+  `HELIOS_FORMAL_RESET
+  `HELIOS_FORMAL_STICKY(frame_err_o, err_clear_i)
+  `HELIOS_FORMAL_CLEAR_KEEPS(frame_err_o, err_clear_i, err_set)
+`endif
+
 endmodule
 
 `default_nettype wire
