@@ -608,6 +608,11 @@ std::vector<formats::Feature> RtlDevice::read_list() {
     return impl_->read_list();
 }
 
+std::optional<sw::color::StreakFrame> RtlDevice::read_streaks() {
+    if (hr::StreakLevelEnds::get(impl_->read(hr::kStreakLevel)) == 0) return std::nullopt;
+    return impl_->read_streak_frame();
+}
+
 void RtlDevice::drain_results() {
     Impl& d = *impl_;
     while (d.read(hr::kListLevel) > 0) d.read_list();

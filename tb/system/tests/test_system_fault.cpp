@@ -306,6 +306,54 @@ TEST(SystemOverflow, ListFifoFullDropsWholeListsAndRecovers) {
     lockstep(rtl, golden, 4, 5, "after");
 }
 
+// Software that reads no streaks for nine frames: STREAK_END holds eight frame ends
+// (docs/system.md), so the ninth frame's first word finds no room for its end and the frame
+// is dropped whole: ERR_TOP.STREAK_LOST, each of its words (records and end) counted in
+// CNT_STREAK_DROPPED, no record of it left in STREAK_DATA. The eight kept are the golden ones,
+// in order, and once the flags are cleared the next frames are exact.
+TEST(SystemOverflow, StreakEndFullDropsWholeFramesAndRecovers) {
+    constexpr size_t kEnds = 8;
+    RtlDevice rtl;
+    GoldenDevice golden;
+    const hs::Settings s = settings(hs::FeatureSource::kPriorityQueue);
+    rtl.configure(s);
+    golden.configure(s);
+    std::vector<helios::sw::color::StreakFrame> frames;
+    for (size_t k = 0; k <= kEnds; ++k) {
+        // Two dots on black, moving: a few records a frame, so STREAK_DATA never fills first.
+        cv::Mat m(kSize, CV_8UC3, cv::Scalar(0, 0, 0));
+        const int x = 20 + 5 * static_cast<int>(k);
+        cv::circle(m, {x, 20}, 4, {0, 0, 230}, cv::FILLED);
+        cv::circle(m, {x + 30, 40}, 3, {230, 230, 0}, cv::FILLED);
+        cv::Mat rgb;
+        cv::cvtColor(m, rgb, cv::COLOR_BGR2RGB);
+        const std::vector<uint16_t> f = helios::golden::rgb888_to_rgb565(rgb);
+        const hs::HardwareFrame g = golden.process(f);
+        ASSERT_TRUE(g.streaks);
+        frames.push_back(*g.streaks);
+        rtl.stream_unread(f);
+    }
+    size_t kept = 0;
+    for (size_t k = 0; k < kEnds; ++k) kept += frames[k].streaks.size();
+    ASSERT_LT(kept, 1024u) << "STREAK_DATA (1024 records, docs/system.md) must not fill";
+    const size_t records = frames.back().streaks.size();
+    ASSERT_GT(records, 0u) << "the dropped frame must have records for the count to show them";
+    EXPECT_EQ(hr::ErrTopStreakLost::get(rtl.read_reg(hr::kErrTop)), 1u);
+    EXPECT_EQ(rtl.read_reg(hr::kCntStreakDropped), records + 1);
+    EXPECT_EQ(hr::StreakLevelEnds::get(rtl.read_reg(hr::kStreakLevel)), kEnds);
+    for (size_t k = 0; k < kEnds; ++k) {
+        const std::optional<helios::sw::color::StreakFrame> got = rtl.read_streaks();
+        ASSERT_TRUE(got) << "frame " << k;
+        EXPECT_EQ(*got, frames[k]) << "frame " << k;
+    }
+    EXPECT_FALSE(rtl.read_streaks()) << "the dropped frame left no end";
+    EXPECT_EQ(rtl.read_reg(hr::kStreakLevel), 0u) << "nor a record";
+    rtl.write_reg(hr::kErrClear,
+                  static_cast<uint32_t>(hr::ErrClearTop::put(1) | hr::ErrClearStreak::put(1)));
+    rtl.drain_results();
+    lockstep(rtl, golden, static_cast<int>(kEnds) + 1, static_cast<int>(kEnds) + 2, "after");
+}
+
 // 40 bytes written to UART_TX without a look at UART_STATUS: the 32-byte queue takes what fits,
 // every write that found it full is counted (CNT_UART_LOST, ERR_TOP.UART_LOST), the line carries
 // exactly the bytes that were taken, in order, and the link works normally afterwards.

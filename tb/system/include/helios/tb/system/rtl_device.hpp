@@ -125,6 +125,9 @@ public:
     void stream_unread(std::span<const uint16_t> rgb565);
     // The oldest whole list in LIST_DATA (empty if there is none).
     std::vector<formats::Feature> read_list();
+    // The oldest frame end in STREAK_END with its records from STREAK_DATA (none if no end
+    // waits).
+    std::optional<sw::color::StreakFrame> read_streaks();
     // Every result still waiting (lists, streaks, interrupts) read and dropped.
     void drain_results();
 
