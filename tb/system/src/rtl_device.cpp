@@ -214,6 +214,14 @@ void RtlDevice::configure(const Settings& s) {
     d.written = s;
 }
 
+void RtlDevice::use_source(bool sensor) {
+    Impl& d = *impl_;
+    if (!d.written) configure(Settings{});
+    if (d.sensor_source == sensor) return;
+    d.write(hr::kCamControl, camera_control(sensor, d.written->camera.pattern));
+    d.sensor_source = sensor;
+}
+
 RtlDevice::FrameStart RtlDevice::begin_frame(size_t pixels, bool sensor, const char* what) {
     Impl& d = *impl_;
     if (!d.written) configure(Settings{});
@@ -223,10 +231,7 @@ RtlDevice::FrameStart RtlDevice::begin_frame(size_t pixels, bool sensor, const c
                                     std::to_string(pixels) + " pixels for a " +
                                     std::to_string(s.width) + "x" + std::to_string(s.height) +
                                     " setting");
-    if (d.sensor_source != sensor) {
-        d.write(hr::kCamControl, camera_control(sensor, s.camera.pattern));
-        d.sensor_source = sensor;
-    }
+    use_source(sensor);
     const FrameStart f{d.frames++, d.hw_frames++};
     d.sizes = {d.sizes[1], {s.width, s.height}};
     if (!d.opt.trace_path.empty() && f.k == d.opt.trace_first)
@@ -446,6 +451,7 @@ FaultReport RtlDevice::inject_camera(const std::vector<Beat>& beats) {
     Impl& d = *impl_;
     if (!d.written) configure(Settings{});
     const Settings s = *d.written;
+    use_source(false);
     FaultReport r;
     for (const Beat& b : beats) {
         d.camera.push(b);
@@ -533,6 +539,7 @@ bool RtlDevice::abort(std::span<const uint16_t> rgb565, AbortPoint point, size_t
         throw std::invalid_argument(
             "rtl device: abort needs a whole frame (and for kMidFrame a "
             "part of it)");
+    use_source(false);
     const size_t in = point == AbortPoint::kMidFrame ? pixels : n;
     for (size_t i = 0; i < in; ++i)
         d.camera.push(Beat{rgb565[i], (i + 1) % static_cast<size_t>(s.width) == 0, i == 0});
@@ -585,6 +592,7 @@ void RtlDevice::stream_unread(std::span<const uint16_t> rgb565) {
     const Settings& s = *d.written;
     if (rgb565.size() != static_cast<size_t>(s.width) * static_cast<size_t>(s.height))
         throw std::invalid_argument("rtl device: stream_unread needs a whole frame");
+    use_source(false);
     d.camera.push_frame(std::vector<uint64_t>(rgb565.begin(), rgb565.end()), s.width, s.height);
     ++d.frames;
     ++d.hw_frames;

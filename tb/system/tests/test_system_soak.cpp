@@ -19,6 +19,7 @@
 
 #include "helios/formats/framing.hpp"
 #include "helios/formats/registers.hpp"
+#include "helios/golden/camera.hpp"
 #include "helios/golden/rgb565.hpp"
 #include "helios/golden/system_device.hpp"
 #include "helios/tb/seed.hpp"
@@ -86,11 +87,12 @@ struct Photos {
 
 // What one seed did, summed over seeds by main().
 struct Totals {
-    uint64_t seeds = 0, frames = 0, faults = 0, resets = 0, writes = 0, cycles = 0;
+    uint64_t seeds = 0, frames = 0, raw_frames = 0, faults = 0, resets = 0, writes = 0, cycles = 0;
     double worst_watchdog_use = 0;  // the largest fraction of its watchdog bound a frame took
     Totals& operator+=(const Totals& o) {
         seeds += o.seeds;
         frames += o.frames;
+        raw_frames += o.raw_frames;
         faults += o.faults;
         resets += o.resets;
         writes += o.writes;
@@ -168,6 +170,7 @@ struct Expect {
     bool pairs = true;          // false: the pair list joins a broken frame into this one
     uint8_t cam_flags = 0;      // framing flags the frame itself or a fault it cut leaves
     std::vector<size_t> flips;  // pixels whose tlast is inverted (EOL faults)
+    bool raw = false;           // through the sensor bus and the camera front end (no faults)
 };
 
 class Scenario {
@@ -195,8 +198,12 @@ public:
             ", settings:" + changes(hs::Settings{}, s_));
         for (step_ = 0; step_ < steps; ++step_) {
             const uint64_t r = rng_() % 100;
-            if (r < 45) {
+            if (r < 37) {
                 frame("frame", {});
+            } else if (r < 45) {
+                Expect e;
+                e.raw = true;
+                frame("raw frame", e);
             } else if (r < 55) {
                 settings_between_frames();
             } else if (r < 61) {
@@ -272,6 +279,11 @@ private:
                   std::to_string(o.bus.rready_stall) + " bready " +
                   std::to_string(o.bus.bready_stall);
         camera_stretch_ = 1.0 + o.camera.idle * (o.camera.max_burst + 1) / 2.0;
+        // A raw frame: its rows and vertical blanking in pixel clocks, each at most 4 clk
+        // cycles (the default 4 enables in 15).
+        raw_camera_cycles_ =
+            4.0 * static_cast<double>(o.sensor_timing.frame_valid_time(size_.width, size_.height) +
+                                      o.sensor_timing.vertical_blanking(size_.width));
         return o;
     }
 
@@ -336,15 +348,27 @@ private:
 
     // The camera's next frame: the scene moves by up to 2 pixels, or new noise; now and then
     // the camera looks at something else.
-    std::vector<uint16_t> next_image() {
-        if (chance(10)) content_ = draw_content();
-        ContentState& c = content_;
-        const size_t n = static_cast<size_t>(size_.area());
-        if (c.kind == Content::kNoise) {
-            std::vector<uint16_t> f(n);
-            for (uint16_t& p : f) p = static_cast<uint16_t>(rng_());
+    // The next frame as the RGB565 camera sends it, or (raw) as the sensor reads it out behind
+    // the colour filter the hardware is set to, in 10-bit words. Noise is drawn as words.
+    std::vector<uint16_t> next_image(bool raw = false) {
+        const cv::Mat rgb = next_rgb();
+        if (rgb.empty()) {
+            std::vector<uint16_t> f(static_cast<size_t>(size_.area()));
+            const uint32_t mask = raw ? (1u << hs::kSensorBits) - 1 : 0xFFFFu;
+            for (uint16_t& p : f) p = static_cast<uint16_t>(rng_() & mask);
             return f;
         }
+        if (!raw) return helios::golden::rgb888_to_rgb565(rgb);
+        const cv::Mat words = helios::golden::widen_raw(
+            helios::golden::bayer_mosaic(rgb, s_.camera.pattern), hs::kSensorBits);
+        return std::vector<uint16_t>(words.begin<uint16_t>(), words.end<uint16_t>());
+    }
+
+    // The next frame's picture (RGB), empty for noise content.
+    cv::Mat next_rgb() {
+        if (chance(10)) content_ = draw_content();
+        ContentState& c = content_;
+        if (c.kind == Content::kNoise) return {};
         cv::Mat rgb;
         if (c.kind == Content::kBlurredNoise) {
             cv::Mat m(size_, CV_8UC3);
@@ -357,7 +381,7 @@ private:
             c.dy = std::clamp(c.dy + static_cast<int>(draw(0, 4)) - 2, -6, 6);
             rgb = helios::tb::system::scene_rgb(c.crop, c.dx, c.dy, size_);
         }
-        return helios::golden::rgb888_to_rgb565(rgb);
+        return rgb;
     }
 
     void fresh_golden() {
@@ -382,23 +406,26 @@ private:
     // The bound on every wait of a frame: the camera's pixels (stretched by its idle cycles),
     // the matcher's search of the features waiting (about 700 cycles each at P = 3,
     // docs/performance.md) and software's reads of the results, times 4, plus 400,000.
-    uint64_t watchdog(uint32_t features, size_t records) const {
-        const double estimate = static_cast<double>(size_.area()) * camera_stretch_ +
-                                1000.0 * features + 40.0 * static_cast<double>(records) + 20'000.0;
+    uint64_t watchdog(uint32_t features, size_t records, bool raw = false) const {
+        const double camera =
+            raw ? raw_camera_cycles_ : static_cast<double>(size_.area()) * camera_stretch_;
+        const double estimate =
+            camera + 1000.0 * features + 40.0 * static_cast<double>(records) + 20'000.0;
         return static_cast<uint64_t>(4 * estimate) + 400'000;
     }
 
     // One well-formed frame through both back ends, every result compared.
     void frame(const std::string& what, const Expect& e) {
         begin(what);
-        const std::vector<uint16_t> f = next_image();
-        hs::HardwareFrame g = golden_->process(f);
+        const std::vector<uint16_t> f = next_image(e.raw);
+        hs::HardwareFrame g = e.raw ? golden_->process_raw(f) : golden_->process(f);
         const size_t records = g.streaks ? g.streaks->streaks.size() : 0;
-        const uint64_t bound = watchdog(last_features_ + g.features, records);
+        const uint64_t bound = watchdog(last_features_ + g.features, records, e.raw);
         rtl_.set_watchdog(bound);
         const uint64_t start = rtl_.cycle();
-        const hs::HardwareFrame r =
-            e.flips.empty() ? rtl_.process(f) : rtl_.process_with_tlast_faults(f, e.flips);
+        const hs::HardwareFrame r = e.raw             ? rtl_.process_raw(f)
+                                    : e.flips.empty() ? rtl_.process(f)
+                                                      : rtl_.process_with_tlast_faults(f, e.flips);
         t_.worst_watchdog_use =
             std::max(t_.worst_watchdog_use, static_cast<double>(rtl_.cycle() - start) / bound);
         gates_open_ = true;
@@ -414,6 +441,7 @@ private:
             throw std::logic_error("a feature flood with floods off (the frame size bound)");
         last_features_ = g.features;
         ++t_.frames;
+        if (e.raw) ++t_.raw_frames;
         g.index = rtl_frames_++;
 
         if (e.cam_flags) {
@@ -763,6 +791,7 @@ private:
     cv::Size size_;
     std::string stalls_;
     double camera_stretch_ = 1;
+    double raw_camera_cycles_ = 0;
     RtlDevice rtl_;
     std::unique_ptr<GoldenDevice> golden_;
     hs::Settings s_;
@@ -838,9 +867,10 @@ int main(int argc, char** argv) {
             const Totals r = sc->run();
             total += r;
             std::printf(
-                "seed %llu: ok, %llu frames, %llu faults, %llu resets, %llu writes, "
+                "seed %llu: ok, %llu frames (%llu raw), %llu faults, %llu resets, %llu writes, "
                 "%llu cycles, %.1f s\n",
                 static_cast<unsigned long long>(seed), static_cast<unsigned long long>(r.frames),
+                static_cast<unsigned long long>(r.raw_frames),
                 static_cast<unsigned long long>(r.faults),
                 static_cast<unsigned long long>(r.resets),
                 static_cast<unsigned long long>(r.writes),
@@ -855,12 +885,13 @@ int main(int argc, char** argv) {
     }
     const double secs = elapsed();
     std::printf(
-        "soak: %llu seeds from %llu step %llu, %llu frames, %llu faults, %llu resets, "
+        "soak: %llu seeds from %llu step %llu, %llu frames (%llu raw), %llu faults, %llu resets, "
         "%llu register writes, %llu cycles, %.1f s (%.0f frames/min), worst watchdog "
         "use %.3f: %s\n",
         static_cast<unsigned long long>(total.seeds + failed.size()),
         static_cast<unsigned long long>(first), static_cast<unsigned long long>(o.shards),
         static_cast<unsigned long long>(total.frames),
+        static_cast<unsigned long long>(total.raw_frames),
         static_cast<unsigned long long>(total.faults),
         static_cast<unsigned long long>(total.resets),
         static_cast<unsigned long long>(total.writes),

@@ -150,6 +150,9 @@ public:
 
 private:
     struct Impl;
+    // CAM_CONTROL.SOURCE switched to the stream the next pixels come from (the sensor or the
+    // RGB565 input), if it is not that already: every call that feeds the camera starts here.
+    void use_source(bool sensor);
     struct FrameStart {
         uint64_t k;   // process() calls before this one
         uint64_t hk;  // frames since the hardware's last (soft) reset
