@@ -3,6 +3,7 @@
 #include "helios/sw/tracking/brown_conrady.hpp"
 
 #include <cmath>
+#include <fstream>
 
 #include <opencv2/core.hpp>
 
@@ -93,6 +94,20 @@ auto file_faults(const std::filesystem::path& file, const char* what, F&& f) {
     }
 }
 
+// OpenCV 4.6's YAML parser never returns on some files with a directive line ('%' first) after
+// the first line (fuzz_calibration: "%YAML:1.0\n a: 1\n%YA-\n" loops for ever). YAML allows
+// directives only before the document, and OpenCV writes its one on the first line, so a later
+// one is this file's fault, found before the parser sees it.
+void reject_late_directives(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) fail(file, "not readable");
+    std::string line;
+    for (size_t n = 1; std::getline(in, line); ++n)
+        if (n > 1 && !line.empty() && line[0] == '%')
+            fail(file, "not valid OpenCV YAML (a directive on line " + std::to_string(n) +
+                           ", after the document's start)");
+}
+
 BrownConrady read_calibration(const cv::FileStorage& fs, const std::filesystem::path& file,
                               const CalibrationKeys& keys);
 
@@ -100,6 +115,7 @@ BrownConrady read_calibration(const cv::FileStorage& fs, const std::filesystem::
 
 BrownConrady load_brown_conrady(const std::filesystem::path& file, const CalibrationKeys& keys) {
     if (!std::filesystem::is_regular_file(file)) fail(file, "no such file");
+    reject_late_directives(file);
     cv::FileStorage fs;
     file_faults(file, "not valid OpenCV YAML", [&] {
         if (!fs.open(file.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))

@@ -182,6 +182,7 @@ TEST(BrownConrady, BadFilesGiveOneLineErrors) {
     const auto rational = dir / "rational.yml";
     const auto huge = dir / "huge.yml";
     const auto sequence = dir / "sequence.yml";
+    const auto directive = dir / "directive.yml";
     write_file(garbage, "%YAML:1.0\n---\ncamera_matrix: [ 1, 2\n  : : {{{\n");
     write_file(nokey, "%YAML:1.0\n---\nimage_width: 640\n");
     write_file(shape,
@@ -198,6 +199,8 @@ TEST(BrownConrady, BadFilesGiveOneLineErrors) {
                "   dt: d\n   data: [ 1. ]\n");
     // A document OpenCV parses but whose top level is not a map (fuzz_calibration).
     write_file(sequence, "%YAML:1.0\n- 1\n- 2\n");
+    // A directive after the first line, on which OpenCV's parser never returns (fuzz_calibration).
+    write_file(directive, "%YAML:1.0\n a: 1\n%YA-\n");
     const std::pair<std::filesystem::path, std::string> cases[] = {
         {missing, "no such file"},
         {garbage, "not valid OpenCV YAML"},
@@ -206,6 +209,7 @@ TEST(BrownConrady, BadFilesGiveOneLineErrors) {
         {rational, "rational/prism"},
         {huge, "is not an opencv-matrix of at most 16x16"},
         {sequence, "not an OpenCV calibration"},
+        {directive, "a directive on line 3"},
     };
     for (const auto& [file, expect] : cases) {
         const std::string msg = load_error(file);
