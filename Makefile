@@ -85,6 +85,8 @@ sanitize: deps
 # then replays it in every regression run).
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
+# Seconds one input may take before libFuzzer reports it as a hang (its default is 1,200).
+FUZZ_INPUT_TIMEOUT ?= 10
 FUZZ_TARGETS ?= link_stream pq_lists streak_words config image_input calibration pair_words
 fuzz: deps
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
@@ -94,7 +96,8 @@ fuzz: deps
 	@set -e; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
 	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
-	  $(FUZZ_BUILD)/host/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	  $(FUZZ_BUILD)/host/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=$(FUZZ_INPUT_TIMEOUT) \
+	    -print_final_stats=1 \
 	    -artifact_prefix=$(FUZZ_BUILD)/crashes/$$t- $(FUZZ_BUILD)/corpus/$$t \
 	    host/fuzz/corpus/$$t >$(FUZZ_BUILD)/$$t.log 2>&1 || \
 	    { tail -n 40 $(FUZZ_BUILD)/$$t.log; echo "fuzz: $$t failed"; exit 1; }; \
