@@ -186,11 +186,16 @@ std::unique_ptr<FrameSource> open_input(const std::string& path) {
         return std::make_unique<DirectorySource>(path, std::move(files));
     }
     if (!fs::is_regular_file(st)) throw InputError("'" + path + "' is not a file or directory");
+    // Files only, through the backends that read them: with CAP_ANY, OpenCV 4.6 goes on from a
+    // file it cannot read to probing USB cameras through gPhoto2, which takes seconds and leaks
+    // in libgphoto2 (make sanitize, docs/robustness.md section 6).
     cv::VideoCapture cap;
-    try {
-        cap.open(path, cv::CAP_ANY);
-    } catch (const cv::Exception&) {
-        cap.release();
+    for (const int backend : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
+        try {
+            if (cap.open(path, backend)) break;
+        } catch (const cv::Exception&) {
+            cap.release();
+        }
     }
     if (!cap.isOpened())
         throw InputError("'" + path + "' is neither a directory of images nor a video OpenCV " +
