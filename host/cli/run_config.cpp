@@ -92,7 +92,9 @@ void apply_config_file(const std::filesystem::path& file, FirmwareConfig& cfg) {
     json j;
     try {
         j = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+        // A syntax error (parse_error) or a number too large for a double (out_of_range 406,
+        // found by fuzz_config): either way the file is not JSON this reads.
         std::string msg = e.what();
         for (char& c : msg)
             if (c == '\n') c = ' ';

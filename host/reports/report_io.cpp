@@ -21,7 +21,7 @@ std::string read_text(const fs::path& file) {
 nlohmann::json read_json(const fs::path& file) {
     try {
         return nlohmann::json::parse(read_text(file));
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // a syntax error or a number no double holds
         throw std::runtime_error(file.string() + ": not JSON: " + e.what());
     }
 }

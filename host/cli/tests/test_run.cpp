@@ -493,11 +493,14 @@ TEST_F(HeliosRun, BadInputIsOneLineAndLeavesNothing) {
     expect_bad({"--calibration", (tmp() / "cal.yml").string()},
                "cal.yml': 'camera_matrix' is not 3x3");
     expect_bad({"--calibration", (tmp() / "none.yml").string()}, "none.yml': no such file");
-    // Config files: a value out of range, an unknown key, not JSON.
+    // Config files: a value out of range, an unknown key, not JSON, a number no double holds.
     {
         std::ofstream(tmp() / "thr.json") << R"({"harris": {"threshold": 9000}})";
         std::ofstream(tmp() / "key.json") << R"({"harris": {"treshold": 3}})";
         std::ofstream(tmp() / "bad.json") << "{ harris: ";
+        // A number too large for a double (fuzz_config: nlohmann's out_of_range, not a
+        // parse_error).
+        std::ofstream(tmp() / "huge.json") << R"({"harris": {"threshold": 1e999}})";
         std::ofstream(tmp() / "box.json") << R"({"color": {"red": {"s": [200, 100]}}})";
     }
     expect_bad({"--config", (tmp() / "thr.json").string()},
@@ -505,6 +508,7 @@ TEST_F(HeliosRun, BadInputIsOneLineAndLeavesNothing) {
     expect_bad({"--config", (tmp() / "key.json").string()},
                "key.json': key 'harris.treshold' is not a known key");
     expect_bad({"--config", (tmp() / "bad.json").string()}, "bad.json': not valid JSON");
+    expect_bad({"--config", (tmp() / "huge.json").string()}, "huge.json': not valid JSON");
     expect_bad({"--config", (tmp() / "box.json").string()}, "key 'color.red.s' must have low");
     // Options: trace, back end, mode.
     expect_bad({"--trace", (tmp() / "t.vcd").string()}, "must name an .fst file");
