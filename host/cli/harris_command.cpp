@@ -21,6 +21,7 @@
 #include "helios/golden/harris.hpp"
 #include "helios/golden/rgb565.hpp"
 #include "output_dir.hpp"
+#include "run_input.hpp"
 
 namespace helios::app {
 
@@ -40,6 +41,7 @@ struct Input {
 Input load(const std::string& path) {
     if (!std::filesystem::is_regular_file(path))
         throw std::runtime_error("'" + path + "' does not exist or is not a file");
+    check_image_format(path);
     cv::Mat m;
     try {
         m = cv::imread(path, cv::IMREAD_UNCHANGED);

@@ -27,6 +27,7 @@
 #include "helios/tb/system/rtl_device.hpp"
 #include "output_dir.hpp"
 #include "pq_bench.hpp"
+#include "run_input.hpp"
 #include "tm_bench.hpp"
 
 namespace helios::app {
@@ -153,6 +154,7 @@ json tm_with_camera(unsigned p, unsigned latency, const cv::Mat& a, const cv::Ma
 }  // namespace
 
 int run_profile(const ProfileOptions& opt) {
+    check_image_format(opt.image);
     const cv::Mat gray = cv::imread(opt.image, cv::IMREAD_GRAYSCALE);
     if (gray.empty())
         throw std::runtime_error("'" + opt.image + "' is not an image OpenCV can read");

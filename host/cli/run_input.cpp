@@ -3,8 +3,10 @@
 #include "run_input.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 
 #include <opencv2/imgcodecs.hpp>
@@ -77,6 +79,10 @@ void check_complete(const fs::path& p, const std::vector<uint8_t>& b) {
     }
 }
 
+std::string not_a_format(const std::string& path) {
+    return "'" + path + "' is not an image in a format helios reads (" + kImageFormats + ")";
+}
+
 class DirectorySource : public FrameSource {
 public:
     DirectorySource(fs::path dir, std::vector<fs::path> files)
@@ -92,6 +98,7 @@ public:
         const std::vector<uint8_t> bytes = read_bytes(p);
         if (bytes.empty()) throw InputError("'" + p.string() + "' is empty");
         check_complete(p, bytes);
+        if (image_format(bytes).empty()) throw InputError(not_a_format(p.string()));
         cv::Mat m;
         try {
             m = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
@@ -139,6 +146,30 @@ private:
 };
 
 }  // namespace
+
+std::string image_format(std::span<const uint8_t> h) {
+    const auto starts = [&](std::initializer_list<uint8_t> m, size_t at = 0) {
+        return h.size() >= at + m.size() && std::equal(m.begin(), m.end(), h.begin() + at);
+    };
+    if (starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'})) return "PNG";
+    if (starts({0xFF, 0xD8, 0xFF})) return "JPEG";
+    if (starts({'B', 'M'})) return "BMP";
+    if (starts({'I', 'I', '*', 0}) || starts({'M', 'M', 0, '*'})) return "TIFF";
+    if (h.size() >= 3 && h[0] == 'P' && h[1] >= '1' && h[1] <= '6' && std::isspace(h[2]))
+        return "PNM";
+    if (starts({'R', 'I', 'F', 'F'}) && starts({'W', 'E', 'B', 'P'}, 8)) return "WebP";
+    return "";
+}
+
+void check_image_format(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw InputError("'" + path + "' cannot be read");
+    std::array<char, 16> head{};
+    f.read(head.data(), head.size());
+    const auto n = static_cast<size_t>(f.gcount());
+    if (image_format({reinterpret_cast<const uint8_t*>(head.data()), n}).empty())
+        throw InputError(not_a_format(path));
+}
 
 InputFrame to_camera_frame(const cv::Mat& image, const std::string& name) {
     if (image.depth() != CV_8U)

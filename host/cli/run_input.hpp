@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -50,6 +51,16 @@ public:
     virtual std::optional<InputFrame> next() = 0;
     virtual std::optional<GroundTruth> truth(std::size_t) const { return std::nullopt; }
 };
+
+// The image formats helios reads, told by a file's first bytes: "PNG", "JPEG", "BMP", "TIFF",
+// "PNM" or "WebP" (empty: none of them). Checked before any decoding: cv::imdecode alone tries
+// every codec OpenCV links, and GDCM's DICOM reader abort()s on some bad files
+// (fuzz_image_input).
+std::string image_format(std::span<const uint8_t> head);
+inline constexpr const char* kImageFormats = "PNG, JPEG, BMP, TIFF, PNM or WebP";
+// Throws InputError ("'<path>' is not an image in a format helios reads (...)") unless the file
+// starts as one of them.
+void check_image_format(const std::string& path);
 
 // INPUT as given on the command line: a directory (every file in it, by name, hidden files
 // excepted), or anything cv::VideoCapture opens. Throws InputError for a missing path, an

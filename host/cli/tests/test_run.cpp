@@ -476,7 +476,18 @@ TEST_F(HeliosRun, BadInputIsOneLineAndLeavesNothing) {
     expect_bad({(tmp() / "cut").string()}, "frame_001.png' is a truncated PNG");
     write_dir(tmp() / "junk", frames);
     { std::ofstream(tmp() / "junk" / "frame_001.png", std::ios::binary) << "garbage"; }
-    expect_bad({(tmp() / "junk").string()}, "frame_001.png' is not an image");
+    expect_bad({(tmp() / "junk").string()},
+               "frame_001.png' is not an image in a format helios reads");
+    // A file with DICOM's magic where DICOM has it, 128 bytes in, and junk around it: OpenCV
+    // would hand it to GDCM, which abort()s on it (fuzz_image_input).
+    write_dir(tmp() / "dicm", frames);
+    {
+        std::string b(132, 'x');
+        b.replace(128, 4, "DICM");
+        std::ofstream(tmp() / "dicm" / "frame_001.png", std::ios::binary) << b << "\x0f\x8bM";
+    }
+    expect_bad({(tmp() / "dicm").string()},
+               "frame_001.png' is not an image in a format helios reads");
     // Frames of differing sizes, and frames larger than the system top's 640x480.
     frames[2] = frames[2](cv::Rect(0, 0, 300, 240)).clone();
     write_dir(tmp() / "sizes", frames);
