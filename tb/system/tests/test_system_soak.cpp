@@ -727,9 +727,20 @@ private:
               std::pair{hr::kCntListLost, "CNT_LIST_LOST"},
               std::pair{hr::kCntUartLost, "CNT_UART_LOST"},
               std::pair{hr::kCntMaskDropped, "CNT_MASK_DROPPED"},
-              std::pair{hr::kListLevel, "LIST_LEVEL"}, std::pair{hr::kStreakLevel, "STREAK_LEVEL"},
-              std::pair{hr::kIrqStatus, "IRQ_STATUS"}})
+              std::pair{hr::kListLevel, "LIST_LEVEL"}, std::pair{hr::kStreakLevel, "STREAK_LEVEL"}})
             expect(addr, name, 0);
+        // With the priority queue serving, software takes no pair list, yet the matcher may still
+        // be finishing the one that joins the last matcher frame's features (seed 6000077: two
+        // short frames after the switch), so its PAIRS_DONE may stand; every other bit must not.
+        const uint32_t irq = rtl_.read_reg(hr::kIrqStatus);
+        const uint32_t idle_ok = s_.features == hs::FeatureSource::kPriorityQueue
+                                     ? static_cast<uint32_t>(hr::IrqPairsDone::put(1))
+                                     : 0u;
+        if ((irq & ~idle_ok) != 0) out += " IRQ_STATUS " + std::to_string(irq) + " instead of 0;";
+        if (irq & idle_ok) {
+            rtl_.write_reg(hr::kIrqStatus, irq & idle_ok);
+            ++t_.writes;
+        }
         expect(hr::kCntCamErrors, "CNT_CAM_ERRORS", clear_counts ? 0 : cam_errors_);
         expect(hr::kFrameWidth, "FRAME_WIDTH", static_cast<uint32_t>(s_.width));
         expect(hr::kFrameHeight, "FRAME_HEIGHT", static_cast<uint32_t>(s_.height));
