@@ -352,7 +352,11 @@ HardwareFrame RtlDevice::collect(uint64_t k, uint64_t hk, const Settings& s,
                 std::to_string(d.opt.watchdog) + " cycles (waiting for" +
                 (want_frame ? " FRAME_DONE" : "") + (want_features ? " FEATURES_DONE" : "") +
                 (want_pairs ? " PAIRS_DONE" : "") + (want_list ? " LIST_READY" : "") +
-                (want_streaks ? " STREAKS_READY" : "") + (want_mask ? " MASK_READY" : "") + ")");
+                (want_streaks ? " STREAKS_READY" : "") + (want_mask ? " MASK_READY" : "") +
+                "); ERR_CAM " + std::to_string(d.read(hr::kErrCam)) + ", CAM_BAD " +
+                std::to_string(d.read(hr::kCamBad)) + ", CNT_CAM_STALL " +
+                std::to_string(d.read(hr::kCntCamStall)) + ", ERR_TOP " +
+                std::to_string(d.read(hr::kErrTop)));
         const uint64_t irq_cycle = d.sim.cycle();
         const uint32_t cause = d.read(hr::kIrqStatus);
         d.write(hr::kIrqStatus, cause);

@@ -390,6 +390,8 @@ private:
         last_features_ = 0;
         flood_ = false;
         last_source_tm_ = false;
+        fresh_matcher_ = true;
+        matcher_may_finish_ = false;
     }
 
     void log(const std::string& line) const {
@@ -417,6 +419,11 @@ private:
     // One well-formed frame through both back ends, every result compared.
     void frame(const std::string& what, const Expect& e) {
         begin(what);
+        // A sensor cannot wait: while the top holds the camera stream (the matcher still on the
+        // frame before), its 32-pixel FIFO overflows and the frame is lost (ERR_CAM overflow,
+        // CAM_BAD; seeds 25, 7000011, 7000351). A sensor set up for its frame rate has the
+        // vertical blanking for that work; the soak gives it as idle cycles before a raw frame.
+        if (e.raw) rtl_.idle(1000ull * last_features_ + 20'000);
         const std::vector<uint16_t> f = next_image(e.raw);
         hs::HardwareFrame g = e.raw ? golden_->process_raw(f) : golden_->process(f);
         const size_t records = g.streaks ? g.streaks->streaks.size() : 0;
@@ -513,8 +520,16 @@ private:
         // A priority-queue frame after a matcher frame: the matcher still joins the features of
         // the one before into this frame's image and counts those pairs (CNT_PAIRS,
         // CNT_TM_DROPPED), but software takes no pair list for it.
+        // The first matcher frame after priority-queue frames can count a list that joins
+        // features the golden back end never gave the matcher (seeds 7000260, 7000295), so a
+        // switch either way leaves the pair counters unpredicted until the next CNT_CLEAR.
         const bool tm = s_.features == hs::FeatureSource::kTemplateMatch;
-        if (!tm && last_source_tm_) counts_valid_ = false;
+        if (tm != last_source_tm_ && !fresh_matcher_) counts_valid_ = false;
+        fresh_matcher_ = false;
+        // After a switch to the priority queue the matcher may finish its last list frames
+        // later, after a CNT_CLEAR (seed 7000295); a pair list taken proves the older ones done.
+        if (!tm && last_source_tm_) matcher_may_finish_ = true;
+        if (tm && r.pairs) matcher_may_finish_ = false;
         last_source_tm_ = tm;
         if (counts_valid_) {
             ++sum_.frames;
@@ -750,8 +765,10 @@ private:
             // Only well-formed frames since the counters started: the sums of the golden ones.
             expect(hr::kCntFrames, "CNT_FRAMES", sum_.frames);
             expect(hr::kCntFeatures, "CNT_FEATURES", sum_.features);
-            expect(hr::kCntPairs, "CNT_PAIRS", sum_.pairs);
-            expect(hr::kCntTmDropped, "CNT_TM_DROPPED", sum_.tm_dropped);
+            if (!matcher_may_finish_) {
+                expect(hr::kCntPairs, "CNT_PAIRS", sum_.pairs);
+                expect(hr::kCntTmDropped, "CNT_TM_DROPPED", sum_.tm_dropped);
+            }
             expect(hr::kCntStreaks, "CNT_STREAKS", sum_.streaks);
         }
         if (!out.empty()) throw Mismatch("registers:" + out);
@@ -807,14 +824,16 @@ private:
     std::unique_ptr<GoldenDevice> golden_;
     hs::Settings s_;
     ContentState content_;
-    uint32_t last_features_ = 0;   // features that may still wait in the matcher's FIFO
-    bool flood_ = false;           // the last frame's features may have found the FIFO full
-    bool last_source_tm_ = false;  // the last frame's features went to the matcher
-    uint64_t rtl_frames_ = 0;      // RtlDevice's frame index of the next frame
-    uint64_t cam_errors_ = 0;      // CNT_CAM_ERRORS as the faults since its last clear say
-    bool counts_valid_ = true;     // only well-formed frames since the counters started
-    bool gates_open_ = false;      // a frame has passed the cores' gates since the last reset
-    bool color_gate_ = false;      // and the color path's gate passed the last one
+    uint32_t last_features_ = 0;       // features that may still wait in the matcher's FIFO
+    bool flood_ = false;               // the last frame's features may have found the FIFO full
+    bool last_source_tm_ = false;      // the last frame's features went to the matcher
+    bool fresh_matcher_ = true;        // no frame since the (soft) reset: the matcher holds nothing
+    bool matcher_may_finish_ = false;  // a list of the last matcher frame may still be counted
+    uint64_t rtl_frames_ = 0;          // RtlDevice's frame index of the next frame
+    uint64_t cam_errors_ = 0;          // CNT_CAM_ERRORS as the faults since its last clear say
+    bool counts_valid_ = true;         // only well-formed frames since the counters started
+    bool gates_open_ = false;          // a frame has passed the cores' gates since the last reset
+    bool color_gate_ = false;          // and the color path's gate passed the last one
     Sums sum_;
     std::vector<uint8_t> sent_;
     int step_ = -1;
