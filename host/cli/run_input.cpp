@@ -62,13 +62,13 @@ std::vector<uint8_t> read_bytes(const fs::path& p) {
 
 // PNG and JPEG decoders fill in what a truncated file lacks (JPEG with gray) or only warn, so
 // a cut-off file is recognised by its missing end: PNG's IEND chunk, JPEG's EOI marker.
-void check_complete(const fs::path& p, const std::vector<uint8_t>& b) {
-    static constexpr uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+// `format` is image_format(b).
+void check_complete(const fs::path& p, const std::vector<uint8_t>& b, const std::string& format) {
     static constexpr uint8_t kIend[8] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-    if (b.size() >= 8 && std::equal(kPng, kPng + 8, b.begin())) {
+    if (format == "PNG") {
         if (b.size() < 20 || !std::equal(kIend, kIend + 8, b.end() - 8))
             throw InputError("'" + p.string() + "' is a truncated PNG (no IEND chunk at its end)");
-    } else if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) {
+    } else if (format == "JPEG") {
         // Trailing padding after EOI is legal; look for it near the end.
         const auto tail = b.size() > 64 ? b.end() - 64 : b.begin();
         bool eoi = false;
@@ -97,8 +97,9 @@ public:
         const fs::path& p = files_[i_++];
         const std::vector<uint8_t> bytes = read_bytes(p);
         if (bytes.empty()) throw InputError("'" + p.string() + "' is empty");
-        check_complete(p, bytes);
-        if (image_format(bytes).empty()) throw InputError(not_a_format(p.string()));
+        const std::string format = image_format(bytes);
+        if (format.empty()) throw InputError(not_a_format(p.string()));
+        check_complete(p, bytes, format);
         cv::Mat m;
         try {
             m = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);

@@ -405,14 +405,17 @@ private:
         log("step " + std::to_string(step_) + ": " + what);
     }
 
+    // The matcher's search of `features` waiting (about 700 cycles each at P = 3,
+    // docs/performance.md) and software's reads around it.
+    static double matcher_work(uint32_t features) { return 1000.0 * features + 20'000.0; }
+
     // The bound on every wait of a frame: the camera's pixels (stretched by its idle cycles),
-    // the matcher's search of the features waiting (about 700 cycles each at P = 3,
-    // docs/performance.md) and software's reads of the results, times 4, plus 400,000.
+    // the matcher's work and software's reads of the results, times 4, plus 400,000.
     uint64_t watchdog(uint32_t features, size_t records, bool raw = false) const {
         const double camera =
             raw ? raw_camera_cycles_ : static_cast<double>(size_.area()) * camera_stretch_;
         const double estimate =
-            camera + 1000.0 * features + 40.0 * static_cast<double>(records) + 20'000.0;
+            camera + matcher_work(features) + 40.0 * static_cast<double>(records);
         return static_cast<uint64_t>(4 * estimate) + 400'000;
     }
 
@@ -423,7 +426,7 @@ private:
         // frame before), its 32-pixel FIFO overflows and the frame is lost (ERR_CAM overflow,
         // CAM_BAD; seeds 25, 7000011, 7000351). A sensor set up for its frame rate has the
         // vertical blanking for that work; the soak gives it as idle cycles before a raw frame.
-        if (e.raw) rtl_.idle(1000ull * last_features_ + 20'000);
+        if (e.raw) rtl_.idle(static_cast<uint64_t>(matcher_work(last_features_)));
         const std::vector<uint16_t> f = next_image(e.raw);
         hs::HardwareFrame g = e.raw ? golden_->process_raw(f) : golden_->process(f);
         const size_t records = g.streaks ? g.streaks->streaks.size() : 0;
@@ -521,8 +524,8 @@ private:
         // the one before into this frame's image and counts those pairs (CNT_PAIRS,
         // CNT_TM_DROPPED), but software takes no pair list for it.
         // The first matcher frame after priority-queue frames can count a list that joins
-        // features the golden back end never gave the matcher (seeds 7000260, 7000295), so a
-        // switch either way leaves the pair counters unpredicted until the next CNT_CLEAR.
+        // features the golden back end never gave the matcher (seed 7000260), so a switch
+        // either way leaves the counters unpredicted until the next CNT_CLEAR.
         const bool tm = s_.features == hs::FeatureSource::kTemplateMatch;
         if (tm != last_source_tm_ && !fresh_matcher_) counts_valid_ = false;
         fresh_matcher_ = false;
